@@ -1,0 +1,260 @@
+// Exact geometric predicates for every finite double.
+//
+//   orient2d(a,b,c)        > 0  when a, b, c are in counterclockwise order, < 0 clockwise, 0 collinear.
+//   incircle(a,b,c,d)      > 0  when d lies inside the circle through a, b, c (given counterclockwise),
+//                         < 0 outside, 0 on it. For clockwise a, b, c the sign is reversed.
+//   orient3d(a,b,c,d)      > 0  when d lies below the plane through a, b, c, where "below" is the side
+//                         from which a, b, c appear clockwise (they appear counterclockwise from above);
+//                         < 0 above, 0 coplanar. Equivalently the sign of det[a-d; b-d; c-d].
+//   insphere(a,b,c,d,e)    > 0  when e lies inside the sphere through a, b, c, d, given
+//                         orient3d(a,b,c,d) > 0; < 0 outside, 0 on it. Reversed for negative orientation.
+//
+// Points are arrays of 2 (orient2d, incircle) or 3 (orient3d, insphere) doubles. The result is +1, 0
+// or -1 and is the exact sign of the determinant of the real numbers the doubles represent: for random,
+// nearly degenerate and exactly degenerate input alike, and at every scale from the smallest subnormal
+// (2^-1074) to DBL_MAX, even when the products involved would underflow or overflow in floating point.
+// No initialisation call is needed and the functions are thread-safe.
+//
+// Non-finite input: if any coordinate is NaN or +-Inf the result is 0. That is a documented answer,
+// not a geometric one: callers must reject such coordinates at their input (the upper layers of gqmesh
+// do, with an error naming the item).
+//
+// How: each predicate first evaluates its determinant in floating point and compares it with a proven
+// bound on the rounding error (the filter below, inline so that it costs a few nanoseconds). Only
+// when the sign is in doubt does it call the out-of-line adaptive stages: Shewchuk's expansion
+// arithmetic (exact within the double exponent range, after an exact power-of-two rescaling), and, for
+// inputs whose exponent spread no rescaling can fit, an exact integer evaluation with GMP.
+// docs/robustness.md derives the bounds.
+#pragma once
+
+#include <cmath>
+
+#include <gq/predicates/config.hpp>
+
+namespace gq {
+
+namespace detail {
+
+// Out-of-line exact evaluation, used when the filter cannot decide. Same contract as the public
+// functions.
+int orient2d_exact(const double* a, const double* b, const double* c) noexcept;
+int orient3d_exact(const double* a, const double* b, const double* c, const double* d) noexcept;
+int incircle_exact(const double* a, const double* b, const double* c, const double* d) noexcept;
+int insphere_exact(const double* a, const double* b, const double* c, const double* d,
+                   const double* e) noexcept;
+
+// Filter constants. eps = 2^-53 is the unit roundoff. The relative bounds are Shewchuk's (Robust
+// Adaptive Floating-Point Geometric Predicates, 1997) plus 8 eps^2 for the one extra rounding of the
+// sum below. The absolute terms cover underflow, which Shewchuk's bounds ignore: a product that
+// underflows commits an absolute error of up to 2^-1075 instead of a relative one, and a later
+// multiplication by a factor f scales it by f. Each absolute term is at least 64 times the sum of all
+// such errors (docs/robustness.md), so a determinant that is tiny in absolute terms always goes to the
+// exact stages. Overflow needs no term: it makes the bound infinite, and the comparison fails.
+inline constexpr double filter_eps = 0x1p-53;
+inline constexpr double orient2d_rel = (3.0 + 24.0 * filter_eps) * filter_eps;
+inline constexpr double orient3d_rel = (7.0 + 64.0 * filter_eps) * filter_eps;
+inline constexpr double incircle_rel = (10.0 + 104.0 * filter_eps) * filter_eps;
+inline constexpr double insphere_rel = (16.0 + 232.0 * filter_eps) * filter_eps;
+inline constexpr double orient2d_abs = 0x1p-1022;
+inline constexpr double underflow_unit = 0x1p-1065;
+inline constexpr double insphere_underflow_unit = 0x1p-1062;
+
+// The sign of det when |det| exceeds bound; 0 when the filter cannot decide. NaN compares false.
+inline int filter_sign(double det, double bound) noexcept {
+  return static_cast<int>(det > bound) - static_cast<int>(-det > bound);
+}
+
+}  // namespace detail
+
+/// Orientation of three points in the plane: +1 if a, b, c are counterclockwise, -1 if clockwise,
+/// 0 if collinear (exactly). Pre: a, b, c point to 2 doubles each. Returns 0 if any is NaN or Inf.
+inline int orient2d(const double* a, const double* b, const double* c) noexcept {
+  const double acx = a[0] - c[0], bcx = b[0] - c[0];
+  const double acy = a[1] - c[1], bcy = b[1] - c[1];
+  double left = acx * bcy;
+  double right = acy * bcx;
+  GQ_FP_BARRIER(left);
+  GQ_FP_BARRIER(right);
+  const double det = left - right;
+  const double bound = detail::orient2d_rel * (std::fabs(left) + std::fabs(right)) + detail::orient2d_abs;
+  const int s = detail::filter_sign(det, bound);
+  return s != 0 ? s : detail::orient2d_exact(a, b, c);
+}
+
+/// Orientation of four points in space: +1 if d lies below the plane of a, b, c (the side from which
+/// a, b, c appear clockwise), -1 above, 0 if coplanar (exactly). The sign of det[a-d; b-d; c-d].
+/// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
+inline int orient3d(const double* a, const double* b, const double* c, const double* d) noexcept {
+  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
+  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
+  const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
+  double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  double cdxady = cdx * ady, adxcdy = adx * cdy;
+  double adxbdy = adx * bdy, bdxady = bdx * ady;
+  GQ_FP_BARRIER(bdxcdy);
+  GQ_FP_BARRIER(cdxbdy);
+  GQ_FP_BARRIER(cdxady);
+  GQ_FP_BARRIER(adxcdy);
+  GQ_FP_BARRIER(adxbdy);
+  GQ_FP_BARRIER(bdxady);
+  double ta = adz * (bdxcdy - cdxbdy), tb = bdz * (cdxady - adxcdy), tc = cdz * (adxbdy - bdxady);
+  GQ_FP_BARRIER(ta);
+  GQ_FP_BARRIER(tb);
+  GQ_FP_BARRIER(tc);
+  const double det = ta + tb + tc;
+  const double az = std::fabs(adz), bz = std::fabs(bdz), cz = std::fabs(cdz);
+  double pa = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * az;
+  double pb = (std::fabs(cdxady) + std::fabs(adxcdy)) * bz;
+  double pc = (std::fabs(adxbdy) + std::fabs(bdxady)) * cz;
+  double pz = (az + bz + cz + 1.0) * detail::underflow_unit;
+  GQ_FP_BARRIER(pa);
+  GQ_FP_BARRIER(pb);
+  GQ_FP_BARRIER(pc);
+  GQ_FP_BARRIER(pz);
+  const double bound = detail::orient3d_rel * (pa + pb + pc) + pz;
+  const int s = detail::filter_sign(det, bound);
+  return s != 0 ? s : detail::orient3d_exact(a, b, c, d);
+}
+
+/// In-circle test: for counterclockwise a, b, c, +1 if d lies inside their circumcircle, -1 outside,
+/// 0 on it (exactly); the sign is reversed when a, b, c are clockwise, and for collinear a, b, c it
+/// is the side of the line (orientation of a, b, d times ...) as the determinant gives it.
+/// Pre: each argument points to 2 doubles. Returns 0 if any is NaN or Inf.
+inline int incircle(const double* a, const double* b, const double* c, const double* d) noexcept {
+  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
+  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
+  double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  double cdxady = cdx * ady, adxcdy = adx * cdy;
+  double adxbdy = adx * bdy, bdxady = bdx * ady;
+  double ax2 = adx * adx, ay2 = ady * ady, bx2 = bdx * bdx, by2 = bdy * bdy, cx2 = cdx * cdx,
+         cy2 = cdy * cdy;
+  GQ_FP_BARRIER(bdxcdy);
+  GQ_FP_BARRIER(cdxbdy);
+  GQ_FP_BARRIER(cdxady);
+  GQ_FP_BARRIER(adxcdy);
+  GQ_FP_BARRIER(adxbdy);
+  GQ_FP_BARRIER(bdxady);
+  GQ_FP_BARRIER(ax2);
+  GQ_FP_BARRIER(ay2);
+  GQ_FP_BARRIER(bx2);
+  GQ_FP_BARRIER(by2);
+  GQ_FP_BARRIER(cx2);
+  GQ_FP_BARRIER(cy2);
+  const double alift = ax2 + ay2, blift = bx2 + by2, clift = cx2 + cy2;
+  double ta = alift * (bdxcdy - cdxbdy), tb = blift * (cdxady - adxcdy), tc = clift * (adxbdy - bdxady);
+  double pa = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift;
+  double pb = (std::fabs(cdxady) + std::fabs(adxcdy)) * blift;
+  double pc = (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  double pl = (alift + blift + clift + 1.0) * detail::underflow_unit;
+  GQ_FP_BARRIER(ta);
+  GQ_FP_BARRIER(tb);
+  GQ_FP_BARRIER(tc);
+  GQ_FP_BARRIER(pa);
+  GQ_FP_BARRIER(pb);
+  GQ_FP_BARRIER(pc);
+  GQ_FP_BARRIER(pl);
+  const double det = ta + tb + tc;
+  const double bound = detail::incircle_rel * (pa + pb + pc) + pl;
+  const int s = detail::filter_sign(det, bound);
+  return s != 0 ? s : detail::incircle_exact(a, b, c, d);
+}
+
+/// In-sphere test: for a, b, c, d with orient3d(a,b,c,d) > 0, +1 if e lies inside their
+/// circumsphere, -1 outside, 0 on it (exactly); the sign is reversed for negative orientation.
+/// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
+inline int insphere(const double* a, const double* b, const double* c, const double* d,
+                    const double* e) noexcept {
+  const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
+  const double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
+  const double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
+  double aexbey = aex * bey, bexaey = bex * aey;
+  double bexcey = bex * cey, cexbey = cex * bey;
+  double cexdey = cex * dey, dexcey = dex * cey;
+  double dexaey = dex * aey, aexdey = aex * dey;
+  double aexcey = aex * cey, cexaey = cex * aey;
+  double bexdey = bex * dey, dexbey = dex * bey;
+  GQ_FP_BARRIER(aexbey);
+  GQ_FP_BARRIER(bexaey);
+  GQ_FP_BARRIER(bexcey);
+  GQ_FP_BARRIER(cexbey);
+  GQ_FP_BARRIER(cexdey);
+  GQ_FP_BARRIER(dexcey);
+  GQ_FP_BARRIER(dexaey);
+  GQ_FP_BARRIER(aexdey);
+  GQ_FP_BARRIER(aexcey);
+  GQ_FP_BARRIER(cexaey);
+  GQ_FP_BARRIER(bexdey);
+  GQ_FP_BARRIER(dexbey);
+  const double ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
+  const double da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
+  double abc1 = aez * bc, abc2 = bez * ac, abc3 = cez * ab;
+  double bcd1 = bez * cd, bcd2 = cez * bd, bcd3 = dez * bc;
+  double cda1 = cez * da, cda2 = dez * ac, cda3 = aez * cd;
+  double dab1 = dez * ab, dab2 = aez * bd, dab3 = bez * da;
+  double ax2 = aex * aex, ay2 = aey * aey, az2 = aez * aez;
+  double bx2 = bex * bex, by2 = bey * bey, bz2 = bez * bez;
+  double cx2 = cex * cex, cy2 = cey * cey, cz2 = cez * cez;
+  double dx2 = dex * dex, dy2 = dey * dey, dz2 = dez * dez;
+  GQ_FP_BARRIER(abc1);
+  GQ_FP_BARRIER(abc2);
+  GQ_FP_BARRIER(abc3);
+  GQ_FP_BARRIER(bcd1);
+  GQ_FP_BARRIER(bcd2);
+  GQ_FP_BARRIER(bcd3);
+  GQ_FP_BARRIER(cda1);
+  GQ_FP_BARRIER(cda2);
+  GQ_FP_BARRIER(cda3);
+  GQ_FP_BARRIER(dab1);
+  GQ_FP_BARRIER(dab2);
+  GQ_FP_BARRIER(dab3);
+  GQ_FP_BARRIER(ax2);
+  GQ_FP_BARRIER(ay2);
+  GQ_FP_BARRIER(az2);
+  GQ_FP_BARRIER(bx2);
+  GQ_FP_BARRIER(by2);
+  GQ_FP_BARRIER(bz2);
+  GQ_FP_BARRIER(cx2);
+  GQ_FP_BARRIER(cy2);
+  GQ_FP_BARRIER(cz2);
+  GQ_FP_BARRIER(dx2);
+  GQ_FP_BARRIER(dy2);
+  GQ_FP_BARRIER(dz2);
+  const double abc = (abc1 - abc2) + abc3;
+  const double bcd = (bcd1 - bcd2) + bcd3;
+  const double cda = (cda1 + cda2) + cda3;
+  const double dab = (dab1 + dab2) + dab3;
+  const double alift = (ax2 + ay2) + az2, blift = (bx2 + by2) + bz2;
+  const double clift = (cx2 + cy2) + cz2, dlift = (dx2 + dy2) + dz2;
+  double t1 = dlift * abc, t2 = clift * dab, t3 = blift * cda, t4 = alift * bcd;
+  GQ_FP_BARRIER(t1);
+  GQ_FP_BARRIER(t2);
+  GQ_FP_BARRIER(t3);
+  GQ_FP_BARRIER(t4);
+  const double det = (t1 - t2) + (t3 - t4);
+
+  const double az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez), dz = std::fabs(dez);
+  const double p_ab = std::fabs(aexbey) + std::fabs(bexaey), p_bc = std::fabs(bexcey) + std::fabs(cexbey);
+  const double p_cd = std::fabs(cexdey) + std::fabs(dexcey), p_da = std::fabs(dexaey) + std::fabs(aexdey);
+  const double p_ac = std::fabs(aexcey) + std::fabs(cexaey), p_bd = std::fabs(bexdey) + std::fabs(dexbey);
+  double q_abc = (p_bc * az + p_ac * bz) + p_ab * cz;
+  double q_bcd = (p_cd * bz + p_bd * cz) + p_bc * dz;
+  double q_cda = (p_da * cz + p_ac * dz) + p_cd * az;
+  double q_dab = (p_ab * dz + p_bd * az) + p_da * bz;
+  GQ_FP_BARRIER(q_abc);
+  GQ_FP_BARRIER(q_bcd);
+  GQ_FP_BARRIER(q_cda);
+  GQ_FP_BARRIER(q_dab);
+  double perm = (dlift * q_abc + clift * q_dab) + (blift * q_cda + alift * q_bcd);
+  const double lifts = (alift + blift) + (clift + dlift);
+  // Covers L^2, L*Z, L and 1 (L: the lifts, Z: the |z| differences) without overflowing before
+  // the determinant itself would.
+  double pu = lifts * ((lifts + (az + bz + cz + dz) + 1.0) * detail::insphere_underflow_unit) +
+              detail::insphere_underflow_unit;
+  GQ_FP_BARRIER(perm);
+  GQ_FP_BARRIER(pu);
+  const double bound = detail::insphere_rel * perm + pu;
+  const int s = detail::filter_sign(det, bound);
+  return s != 0 ? s : detail::insphere_exact(a, b, c, d, e);
+}
+
+}  // namespace gq

@@ -1,0 +1,86 @@
+// The exponent-range gate in front of the expansion stages.
+//
+// Expansion arithmetic is exact as long as no operation overflows or underflows. Every quantity the
+// adaptive stages compute for a predicate of degree k (2 for orient2d, 3 orient3d, 4 incircle,
+// 5 insphere) is a polynomial of degree at most k in the coordinates. If u is the smallest unit in the
+// last place among the nonzero coordinates and M bounds their magnitude, every such quantity is an
+// integer multiple of u^k (or of u^j, j <= k, itself a multiple of u^k when u < 1) and is at most a
+// few hundred times (2M)^k in magnitude. So with
+//     u^k >= 2^-900         (every nonzero quantity, and every error bound, is a normal double)
+//     2^10 (2M)^k <= 2^980  (no overflow, and Dekker's split cannot overflow)
+// each operation is exact or has the relative error the bounds assume. Inputs outside that window are
+// first scaled by an exact power of two; when no power of two fits (the coordinates span more than
+// the window allows), the predicate is evaluated with GMP integers instead.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+namespace gq::detail {
+
+enum class Range {
+  nonfinite,  // some coordinate is NaN or Inf
+  zero,       // every coordinate is zero
+  in_window,  // scaled copy written; run the expansion stages on it
+  too_wide,   // no power of two fits; use the GMP stage
+};
+
+struct ExponentSpan {
+  int top = std::numeric_limits<int>::min();  // every |x| < 2^top
+  int lsb = std::numeric_limits<int>::max();  // every x is a multiple of 2^lsb
+  bool nonfinite = false;
+};
+
+inline void widen(ExponentSpan& s, double x) noexcept {
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const auto biased = static_cast<int>((bits >> 52) & 0x7ff);
+  std::uint64_t mant = bits & ((std::uint64_t{1} << 52) - 1);
+  if (biased == 0x7ff) {
+    s.nonfinite = true;
+    return;
+  }
+  if (biased == 0 && mant == 0) return;  // zero constrains nothing
+  int scale;                             // x = mant * 2^scale
+  if (biased == 0) {
+    scale = -1074;
+  } else {
+    mant |= std::uint64_t{1} << 52;
+    scale = biased - 1075;
+  }
+  const int low = scale + std::countr_zero(mant);
+  const int high = scale + static_cast<int>(std::bit_width(mant));
+  if (low < s.lsb) s.lsb = low;
+  if (high > s.top) s.top = high;
+}
+
+// Window for a predicate of degree k: lsb >= lo and top <= hi after scaling.
+struct Window {
+  int lo, hi;
+};
+constexpr Window window_for_degree(int k) { return {-(900 / k), 980 / k - 12}; }
+
+// Copies the n coordinates in[i] (pointers to dim doubles each) into out, scaled by a power of two
+// that puts them in the window. Returns what the caller should do next.
+template <std::size_t N, std::size_t Dim>
+Range gate(const double* const (&in)[N], Window w, double* out) noexcept {
+  ExponentSpan s;
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = 0; j < Dim; ++j) widen(s, in[i][j]);
+  if (s.nonfinite) return Range::nonfinite;
+  if (s.top == std::numeric_limits<int>::min()) return Range::zero;
+  if (s.top - s.lsb > w.hi - w.lo) return Range::too_wide;
+  int shift = 0;
+  if (s.lsb < w.lo) {
+    shift = w.lo - s.lsb;
+  } else if (s.top > w.hi) {
+    shift = w.hi - s.top;
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = 0; j < Dim; ++j) out[i * Dim + j] = shift == 0 ? in[i][j] : std::ldexp(in[i][j], shift);
+  return Range::in_window;
+}
+
+}  // namespace gq::detail
