@@ -28,5 +28,8 @@ install(FILES "${PROJECT_BINARY_DIR}/gqmeshConfig.cmake" "${PROJECT_BINARY_DIR}/
               "${PROJECT_SOURCE_DIR}/cmake/FindGMP.cmake" "${PROJECT_SOURCE_DIR}/cmake/FindMPFR.cmake"
         DESTINATION ${GQ_INSTALL_CMAKEDIR})
 
+# The .pc file finds its prefix relative to itself, so the installed tree can be moved (or installed
+# with cmake --install --prefix somewhere else than CMAKE_INSTALL_PREFIX).
+file(RELATIVE_PATH GQ_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file("${PROJECT_SOURCE_DIR}/cmake/gqmesh.pc.in" "${PROJECT_BINARY_DIR}/gqmesh.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/gqmesh.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

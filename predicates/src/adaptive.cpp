@@ -1,19 +1,22 @@
-// The adaptive stages behind the inline filters of <gq/predicates.hpp>.
+// The exact stages behind the inline filters of <gq/predicates.hpp>.
 //
 // Each predicate runs, on a copy of its input rescaled into the exponent window of range.hpp:
-//   stage B  the exact determinant of the rounded coordinate differences (expansion arithmetic),
-//            accepted when it exceeds Shewchuk's bound B on what the rounding of the differences can
-//            change;
-//   stage C  B plus a floating-point first-order correction for those roundings ("tails"), accepted
-//            against bound C;
-//   stage D  the exact determinant, as an expansion.
+//   stage DD  the determinant of the exact coordinate differences in double-double arithmetic
+//             (double_double.hpp), with a proven error bound E = c P (P the permanent). Its sign is
+//             the answer when it exceeds E; and since the exact determinant is an integer multiple
+//             of Q = 2^(k lsb) (every coordinate is a multiple of 2^lsb, the determinant a degree-k
+//             polynomial with integer coefficients), it is exactly zero when |DD| + E < Q. That
+//             settles nearly-degenerate input and exact degeneracies of input with few significant
+//             bits (integer grids, lattices, scaled or translated) at double-double cost.
+//   stage D   the exact determinant as an expansion (Shewchuk's arithmetic, expansion.hpp).
 // Inputs that no power of two brings into the window go to the GMP stage (exact_gmp.cpp), as does
-// insphere's stage D.
-//
-// The constants are Shewchuk's (Robust Adaptive Floating-Point Geometric Predicates, 1997, section
-// 4), with eps = 2^-53. They hold for the operation order written here, which is his.
+// insphere's stage D. docs/robustness.md derives every constant.
 #include <gq/predicates.hpp>
 
+#include <bit>
+#include <cstdint>
+
+#include "double_double.hpp"
 #include "expansion.hpp"
 #include "range.hpp"
 
@@ -27,54 +30,52 @@ int insphere_gmp(const double* a, const double* b, const double* c, const double
 
 namespace {
 
-constexpr double eps = 0x1p-53;
-constexpr double result_err = (3.0 + 8.0 * eps) * eps;
-constexpr double orient2d_b = (2.0 + 12.0 * eps) * eps;
-constexpr double orient2d_c = (9.0 + 64.0 * eps) * eps * eps;
-constexpr double orient3d_b = (3.0 + 28.0 * eps) * eps;
-constexpr double orient3d_c = (26.0 + 288.0 * eps) * eps * eps;
-constexpr double incircle_b = (4.0 + 48.0 * eps) * eps;
-constexpr double incircle_c = (44.0 + 576.0 * eps) * eps * eps;
-constexpr double insphere_b = (5.0 + 72.0 * eps) * eps;
-constexpr double insphere_c = (71.0 + 1408.0 * eps) * eps * eps;
+constexpr double u = 0x1p-53;
+// Bounds on the double-double evaluation error, as multiples of the permanent: ((1 + 9u^2)^D - 1)
+// for an evaluation of depth D, rounded up generously (D = 2, 5, 5, 8).
+constexpr double orient2d_dd = 20.0 * u * u;
+constexpr double orient3d_dd = 48.0 * u * u;
+constexpr double incircle_dd = 48.0 * u * u;
+constexpr double insphere_dd = 80.0 * u * u;
 
-inline int sign(double x) noexcept { return (x > 0.0) - (x < 0.0); }
+constexpr int undecided = 2;
 
-// True when |det| is certainly larger than the error bound, i.e. det's sign is the answer.
-inline bool decided(double det, double bound) noexcept { return det >= bound || -det >= bound; }
+// 2^e for a normal exponent e.
+inline double pow2(int e) noexcept {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52);
+}
+
+// The sign of the exact determinant, given its double-double value det with |det - exact| <= bound
+// and the knowledge that exact is an integer multiple of quantum; undecided if neither test settles
+// it. The factors (1 +- 4u) absorb the rounding of these comparisons and |det.lo| <= u |det.hi|.
+inline int dd_decide(DD det, double bound, double quantum) noexcept {
+  const double h = std::fabs(det.hi);
+  if (h > bound * (1.0 + 4.0 * u)) return (det.hi > 0.0) - (det.hi < 0.0);
+  if (h * (1.0 + 4.0 * u) + bound < quantum * (1.0 - 4.0 * u)) return 0;
+  return undecided;
+}
 
 // ---------------------------------------------------------------------------------------------
 // orient2d
 
-int orient2d_adapt(const double* a, const double* b, const double* c) noexcept {
-  const double acx = a[0] - c[0], bcx = b[0] - c[0];
-  const double acy = a[1] - c[1], bcy = b[1] - c[1];
+int orient2d_in_window(const double* a, const double* b, const double* c, int lsb) noexcept {
+  const DD acx = dd_diff(a[0], c[0]), bcx = dd_diff(b[0], c[0]);
+  const DD acy = dd_diff(a[1], c[1]), bcy = dd_diff(b[1], c[1]);
+  const DD det = dd_sub(dd_mul(acx, bcy), dd_mul(acy, bcx));
+  const double permanent = std::fabs(acx.hi * bcy.hi) + std::fabs(acy.hi * bcx.hi);
+  const int s = dd_decide(det, orient2d_dd * permanent, pow2(2 * lsb));
+  if (s != undecided) return s;
 
-  // Stage B.
-  double bexp[4];
-  const int blen = two_two_product_diff(acx, bcy, acy, bcx, bexp);
-  double det = estimate(blen, bexp);
-  const double detsum = std::fabs(acx * bcy) + std::fabs(acy * bcx);
-  if (decided(det, orient2d_b * detsum)) return sign(det);
-
-  const double acxt = two_diff_tail(a[0], c[0], acx), bcxt = two_diff_tail(b[0], c[0], bcx);
-  const double acyt = two_diff_tail(a[1], c[1], acy), bcyt = two_diff_tail(b[1], c[1], bcy);
-  if (acxt == 0.0 && acyt == 0.0 && bcxt == 0.0 && bcyt == 0.0) return sign(det);
-
-  // Stage C.
-  const double bound = orient2d_c * detsum + result_err * std::fabs(det);
-  det += (acx * bcyt + bcy * acxt) - (acy * bcxt + bcx * acyt);
-  if (decided(det, bound)) return sign(det);
-
-  // Stage D: (acx+acxt)(bcy+bcyt) - (acy+acyt)(bcx+bcxt) = B + u + v + w.
-  double u[4], v[4], w[4], s1[8], s2[12], d[16];
-  const int ulen = two_two_product_diff(acxt, bcy, acyt, bcx, u);
-  const int vlen = two_two_product_diff(acx, bcyt, acy, bcxt, v);
-  const int wlen = two_two_product_diff(acxt, bcyt, acyt, bcxt, w);
-  const int n1 = expansion_sum(blen, bexp, ulen, u, s1);
-  const int n2 = expansion_sum(n1, s1, vlen, v, s2);
-  const int n3 = expansion_sum(n2, s2, wlen, w, d);
-  return sign_of(n3, d);
+  // Stage D: (acx+acxt)(bcy+bcyt) - (acy+acyt)(bcx+bcxt) = B + u + v + w, each exact.
+  double bexp[4], e1[4], e2[4], e3[4], s1[8], s2[12], fin[16];
+  const int nb = two_two_product_diff(acx.hi, bcy.hi, acy.hi, bcx.hi, bexp);
+  const int n1 = two_two_product_diff(acx.lo, bcy.hi, acy.lo, bcx.hi, e1);
+  const int n2 = two_two_product_diff(acx.hi, bcy.lo, acy.hi, bcx.lo, e2);
+  const int n3 = two_two_product_diff(acx.lo, bcy.lo, acy.lo, bcx.lo, e3);
+  const int m1 = expansion_sum(nb, bexp, n1, e1, s1);
+  const int m2 = expansion_sum(m1, s1, n2, e2, s2);
+  const int m3 = expansion_sum(m2, s2, n3, e3, fin);
+  return sign_of(m3, fin);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -130,44 +131,21 @@ int orient3d_stage_d(const double* a, const double* b, const double* c, const do
   return sign_of(n, fin);
 }
 
-int orient3d_adapt(const double* a, const double* b, const double* c, const double* d) noexcept {
-  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
-  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
-  const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
-
-  // Stage B: adz*(bdx cdy - cdx bdy) + bdz*(cdx ady - adx cdy) + cdz*(adx bdy - bdx ady).
-  double bc[4], ca[4], ab[4];
-  const int nbc = two_two_product_diff(bdx, cdy, cdx, bdy, bc);
-  const int nca = two_two_product_diff(cdx, ady, adx, cdy, ca);
-  const int nab = two_two_product_diff(adx, bdy, bdx, ady, ab);
-  double ta[8], tb[8], tc[8], t[16], fin[24];
-  const int na = scale_expansion(nbc, bc, adz, ta);
-  const int nb = scale_expansion(nca, ca, bdz, tb);
-  const int nc = scale_expansion(nab, ab, cdz, tc);
-  const int n = sum3(na, ta, nb, tb, nc, tc, t, fin);
-  double det = estimate(n, fin);
-  const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * std::fabs(adz) +
-                           (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * std::fabs(bdz) +
-                           (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * std::fabs(cdz);
-  if (decided(det, orient3d_b * permanent)) return sign(det);
-
-  const double adxt = two_diff_tail(a[0], d[0], adx), bdxt = two_diff_tail(b[0], d[0], bdx),
-               cdxt = two_diff_tail(c[0], d[0], cdx);
-  const double adyt = two_diff_tail(a[1], d[1], ady), bdyt = two_diff_tail(b[1], d[1], bdy),
-               cdyt = two_diff_tail(c[1], d[1], cdy);
-  const double adzt = two_diff_tail(a[2], d[2], adz), bdzt = two_diff_tail(b[2], d[2], bdz),
-               cdzt = two_diff_tail(c[2], d[2], cdz);
-  if (adxt == 0.0 && bdxt == 0.0 && cdxt == 0.0 && adyt == 0.0 && bdyt == 0.0 && cdyt == 0.0 &&
-      adzt == 0.0 && bdzt == 0.0 && cdzt == 0.0)
-    return sign(det);
-
-  // Stage C: the first-order change of det under the tails.
-  const double bound = orient3d_c * permanent + result_err * std::fabs(det);
-  det += (adz * ((bdx * cdyt + cdy * bdxt) - (bdy * cdxt + cdx * bdyt)) + adzt * (bdx * cdy - bdy * cdx)) +
-         (bdz * ((cdx * adyt + ady * cdxt) - (cdy * adxt + adx * cdyt)) + bdzt * (cdx * ady - cdy * adx)) +
-         (cdz * ((adx * bdyt + bdy * adxt) - (ady * bdxt + bdx * adyt)) + cdzt * (adx * bdy - ady * bdx));
-  if (decided(det, bound)) return sign(det);
-
+int orient3d_in_window(const double* a, const double* b, const double* c, const double* d, int lsb) noexcept {
+  const DD adx = dd_diff(a[0], d[0]), bdx = dd_diff(b[0], d[0]), cdx = dd_diff(c[0], d[0]);
+  const DD ady = dd_diff(a[1], d[1]), bdy = dd_diff(b[1], d[1]), cdy = dd_diff(c[1], d[1]);
+  const DD adz = dd_diff(a[2], d[2]), bdz = dd_diff(b[2], d[2]), cdz = dd_diff(c[2], d[2]);
+  // adz (bdx cdy - cdx bdy) + bdz (cdx ady - adx cdy) + cdz (adx bdy - bdx ady): depth 5.
+  const DD bc = dd_sub(dd_mul(bdx, cdy), dd_mul(cdx, bdy));
+  const DD ca = dd_sub(dd_mul(cdx, ady), dd_mul(adx, cdy));
+  const DD ab = dd_sub(dd_mul(adx, bdy), dd_mul(bdx, ady));
+  const DD det = dd_add(dd_add(dd_mul(adz, bc), dd_mul(bdz, ca)), dd_mul(cdz, ab));
+  const double permanent =
+      (std::fabs(bdx.hi * cdy.hi) + std::fabs(cdx.hi * bdy.hi)) * std::fabs(adz.hi) +
+      (std::fabs(cdx.hi * ady.hi) + std::fabs(adx.hi * cdy.hi)) * std::fabs(bdz.hi) +
+      (std::fabs(adx.hi * bdy.hi) + std::fabs(bdx.hi * ady.hi)) * std::fabs(cdz.hi);
+  const int s = dd_decide(det, orient3d_dd * permanent, pow2(3 * lsb));
+  if (s != undecided) return s;
   return orient3d_stage_d(a, b, c, d);
 }
 
@@ -206,158 +184,68 @@ int incircle_stage_d(const double* a, const double* b, const double* c, const do
   return sign_of(n, fin);
 }
 
-int incircle_adapt(const double* a, const double* b, const double* c, const double* d) noexcept {
-  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
-  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
-
-  // Stage B: alift*(bdx cdy - cdx bdy) + blift*(cdx ady - adx cdy) + clift*(adx bdy - bdx ady), with
-  // lift(p) = pdx^2 + pdy^2, all exact in the rounded differences.
-  double bc[4], ca[4], ab[4];
-  const int nbc = two_two_product_diff(bdx, cdy, cdx, bdy, bc);
-  const int nca = two_two_product_diff(cdx, ady, adx, cdy, ca);
-  const int nab = two_two_product_diff(adx, bdy, bdx, ady, ab);
-  const double pa[2] = {adx, ady}, pb[2] = {bdx, bdy}, pc[2] = {cdx, cdy};
-  double ta[32], tb[32], tc[32], t[64], fin[96];
-  const int na = lift2_times(pa, nbc, bc, ta);
-  const int nb = lift2_times(pb, nca, ca, tb);
-  const int nc = lift2_times(pc, nab, ab, tc);
-  const int n = sum3(na, ta, nb, tb, nc, tc, t, fin);
-  double det = estimate(n, fin);
-  const double alift = adx * adx + ady * ady, blift = bdx * bdx + bdy * bdy, clift = cdx * cdx + cdy * cdy;
-  const double permanent = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * alift +
-                           (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * blift +
-                           (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * clift;
-  if (decided(det, incircle_b * permanent)) return sign(det);
-
-  const double adxt = two_diff_tail(a[0], d[0], adx), bdxt = two_diff_tail(b[0], d[0], bdx),
-               cdxt = two_diff_tail(c[0], d[0], cdx);
-  const double adyt = two_diff_tail(a[1], d[1], ady), bdyt = two_diff_tail(b[1], d[1], bdy),
-               cdyt = two_diff_tail(c[1], d[1], cdy);
-  if (adxt == 0.0 && bdxt == 0.0 && cdxt == 0.0 && adyt == 0.0 && bdyt == 0.0 && cdyt == 0.0)
-    return sign(det);
-
-  // Stage C: d(lift) * minor + lift * d(minor), summed over a, b, c.
-  const double bound = incircle_c * permanent + result_err * std::fabs(det);
-  det += ((adx * adx + ady * ady) * ((bdx * cdyt + cdy * bdxt) - (bdy * cdxt + cdx * bdyt)) +
-          2.0 * (adx * adxt + ady * adyt) * (bdx * cdy - bdy * cdx)) +
-         ((bdx * bdx + bdy * bdy) * ((cdx * adyt + ady * cdxt) - (cdy * adxt + adx * cdyt)) +
-          2.0 * (bdx * bdxt + bdy * bdyt) * (cdx * ady - cdy * adx)) +
-         ((cdx * cdx + cdy * cdy) * ((adx * bdyt + bdy * adxt) - (ady * bdxt + bdx * adyt)) +
-          2.0 * (cdx * cdxt + cdy * cdyt) * (adx * bdy - ady * bdx));
-  if (decided(det, bound)) return sign(det);
-
+int incircle_in_window(const double* a, const double* b, const double* c, const double* d, int lsb) noexcept {
+  const DD adx = dd_diff(a[0], d[0]), bdx = dd_diff(b[0], d[0]), cdx = dd_diff(c[0], d[0]);
+  const DD ady = dd_diff(a[1], d[1]), bdy = dd_diff(b[1], d[1]), cdy = dd_diff(c[1], d[1]);
+  // alift (bdx cdy - cdx bdy) + blift (cdx ady - adx cdy) + clift (adx bdy - bdx ady): depth 5.
+  const DD bc = dd_sub(dd_mul(bdx, cdy), dd_mul(cdx, bdy));
+  const DD ca = dd_sub(dd_mul(cdx, ady), dd_mul(adx, cdy));
+  const DD ab = dd_sub(dd_mul(adx, bdy), dd_mul(bdx, ady));
+  const DD alift = dd_add(dd_mul(adx, adx), dd_mul(ady, ady));
+  const DD blift = dd_add(dd_mul(bdx, bdx), dd_mul(bdy, bdy));
+  const DD clift = dd_add(dd_mul(cdx, cdx), dd_mul(cdy, cdy));
+  const DD det = dd_add(dd_add(dd_mul(alift, bc), dd_mul(blift, ca)), dd_mul(clift, ab));
+  const double permanent =
+      (std::fabs(bdx.hi * cdy.hi) + std::fabs(cdx.hi * bdy.hi)) * alift.hi +
+      (std::fabs(cdx.hi * ady.hi) + std::fabs(adx.hi * cdy.hi)) * blift.hi +
+      (std::fabs(adx.hi * bdy.hi) + std::fabs(bdx.hi * ady.hi)) * clift.hi;
+  const int s = dd_decide(det, incircle_dd * permanent, pow2(4 * lsb));
+  if (s != undecided) return s;
   return incircle_stage_d(a, b, c, d);
 }
 
 // ---------------------------------------------------------------------------------------------
 // insphere
 
-// (px^2 + py^2 + pz^2) * x. h holds 12 * xlen; x is compressed first to keep the products short.
-inline int lift3_times(const double* p, int xlen, double* x, double* h) noexcept {
-  xlen = compress(xlen, x);
-  double scratch[48], hx[96], hy[96], hz[96], hxy[192];
-  const int nx = scale_expansion_twice(xlen, x, p[0], scratch, hx);
-  const int ny = scale_expansion_twice(xlen, x, p[1], scratch, hy);
-  const int nz = scale_expansion_twice(xlen, x, p[2], scratch, hz);
-  const int nxy = expansion_sum(nx, hx, ny, hy, hxy);
-  return expansion_sum(nxy, hxy, nz, hz, h);
-}
+int insphere_in_window(const double* a, const double* b, const double* c, const double* d, const double* e,
+                       int lsb) noexcept {
+  const DD aex = dd_diff(a[0], e[0]), bex = dd_diff(b[0], e[0]), cex = dd_diff(c[0], e[0]),
+           dex = dd_diff(d[0], e[0]);
+  const DD aey = dd_diff(a[1], e[1]), bey = dd_diff(b[1], e[1]), cey = dd_diff(c[1], e[1]),
+           dey = dd_diff(d[1], e[1]);
+  const DD aez = dd_diff(a[2], e[2]), bez = dd_diff(b[2], e[2]), cez = dd_diff(c[2], e[2]),
+           dez = dd_diff(d[2], e[2]);
+  // (dlift abc - clift dab) + (blift cda - alift bcd), abc = (aez bc - bez ac) + cez ab, ...: depth 8.
+  const DD ab = dd_sub(dd_mul(aex, bey), dd_mul(bex, aey));
+  const DD bc = dd_sub(dd_mul(bex, cey), dd_mul(cex, bey));
+  const DD cd = dd_sub(dd_mul(cex, dey), dd_mul(dex, cey));
+  const DD da = dd_sub(dd_mul(dex, aey), dd_mul(aex, dey));
+  const DD ac = dd_sub(dd_mul(aex, cey), dd_mul(cex, aey));
+  const DD bd = dd_sub(dd_mul(bex, dey), dd_mul(dex, bey));
+  const DD abc = dd_add(dd_sub(dd_mul(aez, bc), dd_mul(bez, ac)), dd_mul(cez, ab));
+  const DD bcd = dd_add(dd_sub(dd_mul(bez, cd), dd_mul(cez, bd)), dd_mul(dez, bc));
+  const DD cda = dd_add(dd_add(dd_mul(cez, da), dd_mul(dez, ac)), dd_mul(aez, cd));
+  const DD dab = dd_add(dd_add(dd_mul(dez, ab), dd_mul(aez, bd)), dd_mul(bez, da));
+  const DD alift = dd_add(dd_add(dd_mul(aex, aex), dd_mul(aey, aey)), dd_mul(aez, aez));
+  const DD blift = dd_add(dd_add(dd_mul(bex, bex), dd_mul(bey, bey)), dd_mul(bez, bez));
+  const DD clift = dd_add(dd_add(dd_mul(cex, cex), dd_mul(cey, cey)), dd_mul(cez, cez));
+  const DD dlift = dd_add(dd_add(dd_mul(dex, dex), dd_mul(dey, dey)), dd_mul(dez, dez));
+  const DD det = dd_add(dd_sub(dd_mul(dlift, abc), dd_mul(clift, dab)),
+                        dd_sub(dd_mul(blift, cda), dd_mul(alift, bcd)));
 
-// sum of three scaled 2x2 minors: x*p + y*q + z*r (each minor up to 4 components). h holds 24.
-inline int three_scaled(int np, const double* p, double x, int nq, const double* q, double y, int nr,
-                        const double* r, double z, double* h) noexcept {
-  double tp[8], tq[8], tr[8], t[16];
-  const int a = scale_expansion(np, p, x, tp);
-  const int b = scale_expansion(nq, q, y, tq);
-  const int c = scale_expansion(nr, r, z, tr);
-  return sum3(a, tp, b, tq, c, tr, t, h);
-}
-
-int insphere_adapt(const double* a, const double* b, const double* c, const double* d,
-                   const double* e) noexcept {
-  const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
-  const double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
-  const double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
-
-  // Stage B: (dlift abc - clift dab) + (blift cda - alift bcd) in the rounded differences, with
-  // abc = aez bc - bez ac + cez ab and so on, bc = bex cey - cex bey and so on.
-  double ab[4], bc[4], cd[4], da[4], ac[4], bd[4];
-  const int nab = two_two_product_diff(aex, bey, bex, aey, ab);
-  const int nbc = two_two_product_diff(bex, cey, cex, bey, bc);
-  const int ncd = two_two_product_diff(cex, dey, dex, cey, cd);
-  const int nda = two_two_product_diff(dex, aey, aex, dey, da);
-  const int nac = two_two_product_diff(aex, cey, cex, aey, ac);
-  const int nbd = two_two_product_diff(bex, dey, dex, bey, bd);
-  double abc[24], bcd[24], cda[24], dab[24];
-  const int nabc = three_scaled(nbc, bc, aez, nac, ac, -bez, nab, ab, cez, abc);
-  const int nbcd = three_scaled(ncd, cd, bez, nbd, bd, -cez, nbc, bc, dez, bcd);
-  const int ncda = three_scaled(nda, da, cez, nac, ac, dez, ncd, cd, aez, cda);
-  const int ndab = three_scaled(nab, ab, dez, nbd, bd, aez, nda, da, bez, dab);
-  const double pa[3] = {aex, aey, aez}, pb[3] = {bex, bey, bez}, pc[3] = {cex, cey, cez},
-               pd[3] = {dex, dey, dez};
-  double td[288], tc[288], tb[288], ta[288];
-  const int nd = lift3_times(pd, nabc, abc, td);
-  const int nc = lift3_times(pc, ndab, dab, tc);
-  const int nb = lift3_times(pb, ncda, cda, tb);
-  const int na = lift3_times(pa, nbcd, bcd, ta);
-  negate(nc, tc);
-  negate(na, ta);
-  double s1[576], s2[576], fin[1152];
-  const int n1 = expansion_sum(nd, td, nc, tc, s1);
-  const int n2 = expansion_sum(nb, tb, na, ta, s2);
-  const int n = expansion_sum(n1, s1, n2, s2, fin);
-  double det = estimate(n, fin);
-
-  const double az = std::fabs(aez), bz = std::fabs(bez), cz = std::fabs(cez), dz = std::fabs(dez);
-  const double p_ab = std::fabs(aex * bey) + std::fabs(bex * aey), p_bc = std::fabs(bex * cey) + std::fabs(cex * bey);
-  const double p_cd = std::fabs(cex * dey) + std::fabs(dex * cey), p_da = std::fabs(dex * aey) + std::fabs(aex * dey);
-  const double p_ac = std::fabs(aex * cey) + std::fabs(cex * aey), p_bd = std::fabs(bex * dey) + std::fabs(dex * bey);
-  const double alift = aex * aex + aey * aey + aez * aez, blift = bex * bex + bey * bey + bez * bez;
-  const double clift = cex * cex + cey * cey + cez * cez, dlift = dex * dex + dey * dey + dez * dez;
-  const double permanent = ((p_cd * bz + p_bd * cz) + p_bc * dz) * alift +
-                           ((p_da * cz + p_ac * dz) + p_cd * az) * blift +
-                           ((p_ab * dz + p_bd * az) + p_da * bz) * clift +
-                           ((p_bc * az + p_ac * bz) + p_ab * cz) * dlift;
-  if (decided(det, insphere_b * permanent)) return sign(det);
-
-  const double aext = two_diff_tail(a[0], e[0], aex), aeyt = two_diff_tail(a[1], e[1], aey),
-               aezt = two_diff_tail(a[2], e[2], aez);
-  const double bext = two_diff_tail(b[0], e[0], bex), beyt = two_diff_tail(b[1], e[1], bey),
-               bezt = two_diff_tail(b[2], e[2], bez);
-  const double cext = two_diff_tail(c[0], e[0], cex), ceyt = two_diff_tail(c[1], e[1], cey),
-               cezt = two_diff_tail(c[2], e[2], cez);
-  const double dext = two_diff_tail(d[0], e[0], dex), deyt = two_diff_tail(d[1], e[1], dey),
-               dezt = two_diff_tail(d[2], e[2], dez);
-  if (aext == 0.0 && aeyt == 0.0 && aezt == 0.0 && bext == 0.0 && beyt == 0.0 && bezt == 0.0 &&
-      cext == 0.0 && ceyt == 0.0 && cezt == 0.0 && dext == 0.0 && deyt == 0.0 && dezt == 0.0)
-    return sign(det);
-
-  // Stage C: first-order change of det under the tails. With m(p,q) = pex qey - qex pey and its
-  // first-order change dm, and each 3x3 minor T = sum(z * m), dT = sum(z * dm + zt * m):
-  //   d det = sum over p of +-(lift(p) dT_p + 2 (p . pt) T_p).
-  const double ab3 = estimate(nab, ab), bc3 = estimate(nbc, bc), cd3 = estimate(ncd, cd);
-  const double da3 = estimate(nda, da), ac3 = estimate(nac, ac), bd3 = estimate(nbd, bd);
-  const double abeps = (aex * beyt + bey * aext) - (aey * bext + bex * aeyt);
-  const double bceps = (bex * ceyt + cey * bext) - (bey * cext + cex * beyt);
-  const double cdeps = (cex * deyt + dey * cext) - (cey * dext + dex * ceyt);
-  const double daeps = (dex * aeyt + aey * dext) - (dey * aext + aex * deyt);
-  const double aceps = (aex * ceyt + cey * aext) - (aey * cext + cex * aeyt);
-  const double bdeps = (bex * deyt + dey * bext) - (bey * dext + dex * beyt);
-  const double bound = insphere_c * permanent + result_err * std::fabs(det);
-  det += (((bex * bex + bey * bey + bez * bez) *
-               ((cez * daeps + dez * aceps + aez * cdeps) + (cezt * da3 + dezt * ac3 + aezt * cd3)) +
-           (dex * dex + dey * dey + dez * dez) *
-               ((aez * bceps - bez * aceps + cez * abeps) + (aezt * bc3 - bezt * ac3 + cezt * ab3))) -
-          ((aex * aex + aey * aey + aez * aez) *
-               ((bez * cdeps - cez * bdeps + dez * bceps) + (bezt * cd3 - cezt * bd3 + dezt * bc3)) +
-           (cex * cex + cey * cey + cez * cez) *
-               ((dez * abeps + aez * bdeps + bez * daeps) + (dezt * ab3 + aezt * bd3 + bezt * da3)))) +
-         2.0 * (((bex * bext + bey * beyt + bez * bezt) * (cez * da3 + dez * ac3 + aez * cd3) +
-                 (dex * dext + dey * deyt + dez * dezt) * (aez * bc3 - bez * ac3 + cez * ab3)) -
-                ((aex * aext + aey * aeyt + aez * aezt) * (bez * cd3 - cez * bd3 + dez * bc3) +
-                 (cex * cext + cey * ceyt + cez * cezt) * (dez * ab3 + aez * bd3 + bez * da3)));
-  if (decided(det, bound)) return sign(det);
-
+  const double az = std::fabs(aez.hi), bz = std::fabs(bez.hi), cz = std::fabs(cez.hi), dz = std::fabs(dez.hi);
+  const double p_ab = std::fabs(aex.hi * bey.hi) + std::fabs(bex.hi * aey.hi);
+  const double p_bc = std::fabs(bex.hi * cey.hi) + std::fabs(cex.hi * bey.hi);
+  const double p_cd = std::fabs(cex.hi * dey.hi) + std::fabs(dex.hi * cey.hi);
+  const double p_da = std::fabs(dex.hi * aey.hi) + std::fabs(aex.hi * dey.hi);
+  const double p_ac = std::fabs(aex.hi * cey.hi) + std::fabs(cex.hi * aey.hi);
+  const double p_bd = std::fabs(bex.hi * dey.hi) + std::fabs(dex.hi * bey.hi);
+  const double permanent = ((p_cd * bz + p_bd * cz) + p_bc * dz) * alift.hi +
+                           ((p_da * cz + p_ac * dz) + p_cd * az) * blift.hi +
+                           ((p_ab * dz + p_bd * az) + p_da * bz) * clift.hi +
+                           ((p_bc * az + p_ac * bz) + p_ab * cz) * dlift.hi;
+  const int s = dd_decide(det, insphere_dd * permanent, pow2(5 * lsb));
+  if (s != undecided) return s;
   return insphere_gmp(a, b, c, d, e);
 }
 
@@ -369,50 +257,54 @@ int insphere_adapt(const double* a, const double* b, const double* c, const doub
 int orient2d_exact(const double* a, const double* b, const double* c) noexcept {
   const double* const in[3] = {a, b, c};
   double p[6];
-  switch (gate<3, 2>(in, window_for_degree(2), p)) {
+  int lsb = 0;
+  switch (gate<3, 2>(in, window_for_degree(2), p, &lsb)) {
     case Range::nonfinite:
     case Range::zero: return 0;
     case Range::too_wide: return orient2d_gmp(a, b, c);
     case Range::in_window: break;
   }
-  return orient2d_adapt(p, p + 2, p + 4);
+  return orient2d_in_window(p, p + 2, p + 4, lsb);
 }
 
 int orient3d_exact(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double* const in[4] = {a, b, c, d};
   double p[12];
-  switch (gate<4, 3>(in, window_for_degree(3), p)) {
+  int lsb = 0;
+  switch (gate<4, 3>(in, window_for_degree(3), p, &lsb)) {
     case Range::nonfinite:
     case Range::zero: return 0;
     case Range::too_wide: return orient3d_gmp(a, b, c, d);
     case Range::in_window: break;
   }
-  return orient3d_adapt(p, p + 3, p + 6, p + 9);
+  return orient3d_in_window(p, p + 3, p + 6, p + 9, lsb);
 }
 
 int incircle_exact(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double* const in[4] = {a, b, c, d};
   double p[8];
-  switch (gate<4, 2>(in, window_for_degree(4), p)) {
+  int lsb = 0;
+  switch (gate<4, 2>(in, window_for_degree(4), p, &lsb)) {
     case Range::nonfinite:
     case Range::zero: return 0;
     case Range::too_wide: return incircle_gmp(a, b, c, d);
     case Range::in_window: break;
   }
-  return incircle_adapt(p, p + 2, p + 4, p + 6);
+  return incircle_in_window(p, p + 2, p + 4, p + 6, lsb);
 }
 
 int insphere_exact(const double* a, const double* b, const double* c, const double* d,
                    const double* e) noexcept {
   const double* const in[5] = {a, b, c, d, e};
   double p[15];
-  switch (gate<5, 3>(in, window_for_degree(5), p)) {
+  int lsb = 0;
+  switch (gate<5, 3>(in, window_for_degree(5), p, &lsb)) {
     case Range::nonfinite:
     case Range::zero: return 0;
     case Range::too_wide: return insphere_gmp(a, b, c, d, e);
     case Range::in_window: break;
   }
-  return insphere_adapt(p, p + 3, p + 6, p + 9, p + 12);
+  return insphere_in_window(p, p + 3, p + 6, p + 9, p + 12, lsb);
 }
 
 }  // namespace gq::detail

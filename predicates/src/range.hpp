@@ -63,9 +63,11 @@ struct Window {
 constexpr Window window_for_degree(int k) { return {-(900 / k), 980 / k - 12}; }
 
 // Copies the n coordinates in[i] (pointers to dim doubles each) into out, scaled by a power of two
-// that puts them in the window. Returns what the caller should do next.
+// that puts them in the window. Returns what the caller should do next. On in_window, *lsb is the
+// exponent of the smallest unit in the last place of the scaled coordinates: each is an integer
+// multiple of 2^*lsb.
 template <std::size_t N, std::size_t Dim>
-Range gate(const double* const (&in)[N], Window w, double* out) noexcept {
+Range gate(const double* const (&in)[N], Window w, double* out, int* lsb) noexcept {
   ExponentSpan s;
   for (std::size_t i = 0; i < N; ++i)
     for (std::size_t j = 0; j < Dim; ++j) widen(s, in[i][j]);
@@ -80,6 +82,7 @@ Range gate(const double* const (&in)[N], Window w, double* out) noexcept {
   }
   for (std::size_t i = 0; i < N; ++i)
     for (std::size_t j = 0; j < Dim; ++j) out[i * Dim + j] = shift == 0 ? in[i][j] : std::ldexp(in[i][j], shift);
+  *lsb = s.lsb + shift;
   return Range::in_window;
 }
 

@@ -55,9 +55,10 @@ inline constexpr double orient2d_rel = (3.0 + 24.0 * filter_eps) * filter_eps;
 inline constexpr double orient3d_rel = (7.0 + 64.0 * filter_eps) * filter_eps;
 inline constexpr double incircle_rel = (10.0 + 104.0 * filter_eps) * filter_eps;
 inline constexpr double insphere_rel = (16.0 + 232.0 * filter_eps) * filter_eps;
+// The absolute terms are kept normal numbers (>= 2^-1022): arithmetic on subnormals takes a slow
+// microcode path on common CPUs, and the filter must stay fast for ordinary input.
 inline constexpr double orient2d_abs = 0x1p-1022;
-inline constexpr double underflow_unit = 0x1p-1065;
-inline constexpr double insphere_underflow_unit = 0x1p-1062;
+inline constexpr double underflow_unit = 0x1p-1000;
 
 // The sign of det when |det| exceeds bound; 0 when the filter cannot decide. NaN compares false.
 inline int filter_sign(double det, double bound) noexcept {
@@ -246,10 +247,9 @@ inline int insphere(const double* a, const double* b, const double* c, const dou
   GQ_FP_BARRIER(q_dab);
   double perm = (dlift * q_abc + clift * q_dab) + (blift * q_cda + alift * q_bcd);
   const double lifts = (alift + blift) + (clift + dlift);
-  // Covers L^2, L*Z, L and 1 (L: the lifts, Z: the |z| differences) without overflowing before
-  // the determinant itself would.
-  double pu = lifts * ((lifts + (az + bz + cz + dz) + 1.0) * detail::insphere_underflow_unit) +
-              detail::insphere_underflow_unit;
+  // Covers L^2, L*Z, L and 1 (L: the lifts, Z: the |z| differences); overflows only where the
+  // determinant itself would.
+  double pu = ((lifts + (az + bz + cz + dz) + 1.0) * lifts + 1.0) * detail::underflow_unit;
   GQ_FP_BARRIER(perm);
   GQ_FP_BARRIER(pu);
   const double bound = detail::insphere_rel * perm + pu;
