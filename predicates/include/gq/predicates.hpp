@@ -19,6 +19,10 @@
 // not a geometric one: callers must reject such coordinates at their input (the upper layers of gqmesh
 // do, with an error naming the item).
 //
+// Each predicate P also has P_filter with the same arguments: only the inline floating-point filter,
+// returning +1 or -1 when it proves the sign and 0 when it cannot decide (it never certifies a zero).
+// The kernel's filtered-predicate counters use it; most callers want P itself.
+//
 // How: each predicate first evaluates its determinant in floating point and compares it with a proven
 // bound on the rounding error (the filter below, inline so that it costs a few nanoseconds). Only
 // when the sign is in doubt does it call the out-of-line adaptive stages: Shewchuk's expansion
@@ -67,9 +71,9 @@ inline int filter_sign(double det, double bound) noexcept {
 
 }  // namespace detail
 
-/// Orientation of three points in the plane: +1 if a, b, c are counterclockwise, -1 if clockwise,
-/// 0 if collinear (exactly). Pre: a, b, c point to 2 doubles each. Returns 0 if any is NaN or Inf.
-inline int orient2d(const double* a, const double* b, const double* c) noexcept {
+/// The filter stage of orient2d: +1 or -1 when floating-point evaluation with a proven error bound
+/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as orient2d.
+inline int orient2d_filter(const double* a, const double* b, const double* c) noexcept {
   const double acx = a[0] - c[0], bcx = b[0] - c[0];
   const double acy = a[1] - c[1], bcy = b[1] - c[1];
   double left = acx * bcy;
@@ -78,14 +82,19 @@ inline int orient2d(const double* a, const double* b, const double* c) noexcept 
   GQ_FP_BARRIER(right);
   const double det = left - right;
   const double bound = detail::orient2d_rel * (std::fabs(left) + std::fabs(right)) + detail::orient2d_abs;
-  const int s = detail::filter_sign(det, bound);
+  return detail::filter_sign(det, bound);
+}
+
+/// Orientation of three points in the plane: +1 if a, b, c are counterclockwise, -1 if clockwise,
+/// 0 if collinear (exactly). Pre: a, b, c point to 2 doubles each. Returns 0 if any is NaN or Inf.
+inline int orient2d(const double* a, const double* b, const double* c) noexcept {
+  const int s = orient2d_filter(a, b, c);
   return s != 0 ? s : detail::orient2d_exact(a, b, c);
 }
 
-/// Orientation of four points in space: +1 if d lies below the plane of a, b, c (the side from which
-/// a, b, c appear clockwise), -1 above, 0 if coplanar (exactly). The sign of det[a-d; b-d; c-d].
-/// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
-inline int orient3d(const double* a, const double* b, const double* c, const double* d) noexcept {
+/// The filter stage of orient3d: +1 or -1 when floating-point evaluation with a proven error bound
+/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as orient3d.
+inline int orient3d_filter(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
   const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
   const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
@@ -113,15 +122,20 @@ inline int orient3d(const double* a, const double* b, const double* c, const dou
   GQ_FP_BARRIER(pc);
   GQ_FP_BARRIER(pz);
   const double bound = detail::orient3d_rel * (pa + pb + pc) + pz;
-  const int s = detail::filter_sign(det, bound);
+  return detail::filter_sign(det, bound);
+}
+
+/// Orientation of four points in space: +1 if d lies below the plane of a, b, c (the side from which
+/// a, b, c appear clockwise), -1 above, 0 if coplanar (exactly). The sign of det[a-d; b-d; c-d].
+/// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
+inline int orient3d(const double* a, const double* b, const double* c, const double* d) noexcept {
+  const int s = orient3d_filter(a, b, c, d);
   return s != 0 ? s : detail::orient3d_exact(a, b, c, d);
 }
 
-/// In-circle test: for counterclockwise a, b, c, +1 if d lies inside their circumcircle, -1 outside,
-/// 0 on it (exactly); the sign is reversed when a, b, c are clockwise, and for collinear a, b, c it
-/// is the side of the line (orientation of a, b, d times ...) as the determinant gives it.
-/// Pre: each argument points to 2 doubles. Returns 0 if any is NaN or Inf.
-inline int incircle(const double* a, const double* b, const double* c, const double* d) noexcept {
+/// The filter stage of incircle: +1 or -1 when floating-point evaluation with a proven error bound
+/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as incircle.
+inline int incircle_filter(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
   const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
   double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
@@ -156,15 +170,22 @@ inline int incircle(const double* a, const double* b, const double* c, const dou
   GQ_FP_BARRIER(pl);
   const double det = ta + tb + tc;
   const double bound = detail::incircle_rel * (pa + pb + pc) + pl;
-  const int s = detail::filter_sign(det, bound);
+  return detail::filter_sign(det, bound);
+}
+
+/// In-circle test: for counterclockwise a, b, c, +1 if d lies inside their circumcircle, -1 outside,
+/// 0 on it (exactly); the sign is reversed when a, b, c are clockwise, and for collinear a, b, c it
+/// is the side of the line (orientation of a, b, d times ...) as the determinant gives it.
+/// Pre: each argument points to 2 doubles. Returns 0 if any is NaN or Inf.
+inline int incircle(const double* a, const double* b, const double* c, const double* d) noexcept {
+  const int s = incircle_filter(a, b, c, d);
   return s != 0 ? s : detail::incircle_exact(a, b, c, d);
 }
 
-/// In-sphere test: for a, b, c, d with orient3d(a,b,c,d) > 0, +1 if e lies inside their
-/// circumsphere, -1 outside, 0 on it (exactly); the sign is reversed for negative orientation.
-/// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
-inline int insphere(const double* a, const double* b, const double* c, const double* d,
-                    const double* e) noexcept {
+/// The filter stage of insphere: +1 or -1 when floating-point evaluation with a proven error bound
+/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as insphere.
+inline int insphere_filter(const double* a, const double* b, const double* c, const double* d,
+                           const double* e) noexcept {
   const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
   const double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
   const double aez = a[2] - e[2], bez = b[2] - e[2], cez = c[2] - e[2], dez = d[2] - e[2];
@@ -253,7 +274,15 @@ inline int insphere(const double* a, const double* b, const double* c, const dou
   GQ_FP_BARRIER(perm);
   GQ_FP_BARRIER(pu);
   const double bound = detail::insphere_rel * perm + pu;
-  const int s = detail::filter_sign(det, bound);
+  return detail::filter_sign(det, bound);
+}
+
+/// In-sphere test: for a, b, c, d with orient3d(a,b,c,d) > 0, +1 if e lies inside their
+/// circumsphere, -1 outside, 0 on it (exactly); the sign is reversed for negative orientation.
+/// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
+inline int insphere(const double* a, const double* b, const double* c, const double* d,
+                    const double* e) noexcept {
+  const int s = insphere_filter(a, b, c, d, e);
   return s != 0 ? s : detail::insphere_exact(a, b, c, d, e);
 }
 
