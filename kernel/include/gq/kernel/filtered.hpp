@@ -1,0 +1,100 @@
+// The filtered-predicate pattern, written once.
+//
+// A filtered predicate is a list of stages, cheapest first. Each stage but the last returns an
+// UncertainSign; the first certain answer wins. The last stage is exact (exact rationals, or the
+// exact predicates of <gq/predicates.hpp>) and returns a Sign. Every predicate owns a StageCounters
+// that records which stage decided each call, so bench/ can print how often the filters fail:
+//
+//   static StageCounters counters("dot_sign", {"double filter", "rational"});
+//   return filtered(counters, [&] { return double_filter(...); }, [&] { return exact(...); });
+//
+// Counting is a relaxed load and store (no locked instruction), so it costs about a cycle; under
+// concurrent calls from several threads some counts can be lost, never corrupted.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <initializer_list>
+#include <utility>
+#include <vector>
+
+#include <gq/kernel/interval.hpp>
+
+namespace gq {
+
+/// How often each stage of one filtered predicate decided. Objects register themselves on
+/// construction; all_stage_counters() lists them. Pre: at most max_stages stage names.
+class StageCounters {
+ public:
+  static constexpr int max_stages = 4;
+
+  StageCounters(const char* name, std::initializer_list<const char*> stage_names) noexcept;
+  StageCounters(const StageCounters&) = delete;
+  StageCounters& operator=(const StageCounters&) = delete;
+
+  void count(int stage) noexcept {
+    auto& c = decided_[static_cast<std::size_t>(stage)];
+    c.store(c.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+  }
+  std::uint64_t decided(int stage) const noexcept {
+    return decided_[static_cast<std::size_t>(stage)].load(std::memory_order_relaxed);
+  }
+  std::uint64_t total() const noexcept;
+  void reset() noexcept;
+  const char* name() const noexcept { return name_; }
+  int stages() const noexcept { return stages_; }
+  const char* stage_name(int stage) const noexcept { return stage_names_[static_cast<std::size_t>(stage)]; }
+
+ private:
+  const char* name_;
+  int stages_ = 0;
+  std::array<const char*, max_stages> stage_names_{};
+  std::array<std::atomic<std::uint64_t>, max_stages> decided_{};
+};
+
+/// Every StageCounters constructed so far, in construction order.
+std::vector<StageCounters*> all_stage_counters();
+
+/// Resets every registered counter to zero.
+void reset_stage_counters() noexcept;
+
+namespace detail {
+template <int I, class Stage, class... Rest>
+Sign run_stages(StageCounters& counters, Stage&& stage, Rest&&... rest) {
+  if constexpr (sizeof...(Rest) == 0) {
+    const Sign s = std::forward<Stage>(stage)();
+    counters.count(I);
+    return s;
+  } else {
+    const UncertainSign s = std::forward<Stage>(stage)();
+    if (s != UncertainSign::uncertain) {
+      counters.count(I);
+      return static_cast<Sign>(static_cast<int>(s));
+    }
+    return run_stages<I + 1>(counters, std::forward<Rest>(rest)...);
+  }
+}
+}  // namespace detail
+
+/// Runs the stages in order until one is certain; the last must return Sign (exact).
+template <class... Stages>
+Sign filtered(StageCounters& counters, Stages&&... stages) {
+  static_assert(sizeof...(Stages) >= 1 && sizeof...(Stages) <= StageCounters::max_stages);
+  return detail::run_stages<0>(counters, std::forward<Stages>(stages)...);
+}
+
+/// The UncertainSign of a double filter: the sign of value when |value| > bound, else uncertain.
+/// (NaN compares false, so it is uncertain.)
+inline UncertainSign sign_beyond(double value, double bound) noexcept {
+  if (value > bound) return UncertainSign::positive;
+  if (-value > bound) return UncertainSign::negative;
+  return UncertainSign::uncertain;
+}
+
+/// The UncertainSign of a filter of <gq/predicates.hpp> (+1, -1, or 0 for undecided).
+inline UncertainSign from_filter(int s) noexcept {
+  return s > 0 ? UncertainSign::positive : (s < 0 ? UncertainSign::negative : UncertainSign::uncertain);
+}
+
+}  // namespace gq

@@ -1,0 +1,77 @@
+#include <gq/kernel/error.hpp>
+#include <gq/kernel/exact_point.hpp>
+#include <gq/kernel/predicates.hpp>
+
+#include <utility>
+
+namespace gq {
+
+ExactPoint2::ExactPoint2(const Point2& p) : x_(to_rational(p.x)), y_(to_rational(p.y)) { refresh(); }
+
+ExactPoint2::ExactPoint2(Rational x, Rational y) : x_(std::move(x)), y_(std::move(y)) { refresh(); }
+
+void ExactPoint2::refresh() {
+  ix_ = to_interval(x_);
+  iy_ = to_interval(y_);
+  rounded_ = {to_double_nearest(x_), to_double_nearest(y_)};
+}
+
+namespace counters {
+StageCounters orient2d_constructed("orient2d (constructed points)", {"double predicates", "interval", "rational"});
+StageCounters incircle_constructed("incircle (constructed points)", {"double predicates", "interval", "rational"});
+}  // namespace counters
+
+namespace {
+
+bool all_plain(std::initializer_list<PointRef2> ps) {
+  for (const PointRef2& p : ps)
+    if (p.is_exact() && !p.exact().is_representable()) return false;
+  return true;
+}
+
+// The determinants are written once, over any number type, in the same form as the oracle's.
+template <class T>
+T orient_det(const T& ax, const T& ay, const T& bx, const T& by, const T& cx, const T& cy) {
+  return (ax - cx) * (by - cy) - (ay - cy) * (bx - cx);
+}
+
+template <class T, class Sq>
+T incircle_det(const T& ax, const T& ay, const T& bx, const T& by, const T& cx, const T& cy, const T& dx,
+               const T& dy, Sq sq) {
+  const T adx = ax - dx, ady = ay - dy, bdx = bx - dx, bdy = by - dy, cdx = cx - dx, cdy = cy - dy;
+  const T alift = sq(adx) + sq(ady), blift = sq(bdx) + sq(bdy), clift = sq(cdx) + sq(cdy);
+  return alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) + clift * (adx * bdy - bdx * ady);
+}
+
+}  // namespace
+
+Sign orientation(PointRef2 a, PointRef2 b, PointRef2 c) {
+  return filtered(
+      counters::orient2d_constructed,
+      [&] {
+        if (!all_plain({a, b, c})) return UncertainSign::uncertain;
+        return static_cast<UncertainSign>(to_int(orientation(a.approx(), b.approx(), c.approx())));
+      },
+      [&] { return orient_det(a.ix(), a.iy(), b.ix(), b.iy(), c.ix(), c.iy()).sign(); },
+      [&] { return sign_of(Rational(orient_det(a.rx(), a.ry(), b.rx(), b.ry(), c.rx(), c.ry()))); });
+}
+
+Sign incircle(PointRef2 a, PointRef2 b, PointRef2 c, PointRef2 d) {
+  return filtered(
+      counters::incircle_constructed,
+      [&] {
+        if (!all_plain({a, b, c, d})) return UncertainSign::uncertain;
+        return static_cast<UncertainSign>(to_int(incircle(a.approx(), b.approx(), c.approx(), d.approx())));
+      },
+      [&] {
+        return incircle_det(a.ix(), a.iy(), b.ix(), b.iy(), c.ix(), c.iy(), d.ix(), d.iy(),
+                            [](const Interval& v) { return square(v); })
+            .sign();
+      },
+      [&] {
+        return sign_of(incircle_det(a.rx(), a.ry(), b.rx(), b.ry(), c.rx(), c.ry(), d.rx(), d.ry(),
+                                    [](const Rational& v) { return Rational(v * v); }));
+      });
+}
+
+}  // namespace gq
