@@ -15,6 +15,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <iosfwd>
 #include <limits>
 
 #include <gq/predicates/config.hpp>
@@ -27,6 +28,10 @@ enum class Sign : int { negative = -1, zero = 0, positive = 1 };
 /// The sign of a quantity known to lie in an interval: certain (negative, zero, positive) or
 /// uncertain when the interval straddles or touches zero without being [0, 0].
 enum class UncertainSign : int { negative = -1, zero = 0, positive = 1, uncertain = 2 };
+
+/// Writes "negative", "zero", "positive" (and "uncertain").
+std::ostream& operator<<(std::ostream& out, Sign s);
+std::ostream& operator<<(std::ostream& out, UncertainSign s);
 
 constexpr Sign operator-(Sign s) noexcept { return static_cast<Sign>(-static_cast<int>(s)); }
 constexpr Sign operator*(Sign a, Sign b) noexcept {

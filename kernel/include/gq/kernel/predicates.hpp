@@ -3,6 +3,7 @@
 // input). Each predicate is a filtered predicate (filtered.hpp) with its own StageCounters.
 #pragma once
 
+#include <gq/kernel/error.hpp>
 #include <gq/kernel/filtered.hpp>
 #include <gq/kernel/geometry.hpp>
 #include <gq/predicates.hpp>
