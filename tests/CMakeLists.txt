@@ -7,6 +7,7 @@ target_include_directories(gq_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(gq_test_support INTERFACE GMP::gmpxx)
 
 add_subdirectory(predicates)
+add_subdirectory(kernel)
 if(GQ_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

@@ -4,7 +4,12 @@
 // The bounds are proven, not estimated: each construction is also evaluated in outward-rounded
 // interval arithmetic (interval.hpp), and the bound is the largest distance from the returned double
 // to the enclosure, rounded up. Where the exact value is rational it is available too, as an
-// ExactPoint2 (the CDT inserts segment crossings that way).
+// ExactPoint2 (the CDT inserts segment crossings that way); the rounded crossings and split points,
+// and circumcenters of nearly collinear triangles, are that exact value rounded to nearest, with the
+// exact rounding error (rounded up) as the bound.
+//
+// Every function throws gq::Error for non-finite coordinates, and those returning doubles also when
+// the result lies beyond the range of double.
 #pragma once
 
 #include <optional>
@@ -34,6 +39,8 @@ struct Approx3 {
 };
 
 /// The circumcenter of a triangle. Throws gq::Error if the triangle is degenerate (collinear, exactly).
+/// Double and interval arithmetic, unless the enclosure is wider than 2^-26 of the center's offset
+/// from a vertex (a nearly collinear triangle): then computed exactly and rounded.
 Approx2 circumcenter(const Triangle2& t);
 /// The circumcenter exactly (rational). Throws gq::Error if degenerate.
 ExactPoint2 circumcenter_exact(const Triangle2& t);
@@ -46,12 +53,16 @@ Approx3 circumcenter(const Triangle3& t);
 /// The radius of that circle. Throws gq::Error if collinear.
 Approx circumradius(const Triangle3& t);
 
-/// Üngör's off-center of a triangle for an angle bound theta. With pq the shortest edge and m its
-/// midpoint: the point c' on the bisector of pq, on the circumcenter's side, with |c' - p| =
-/// |c' - q| = |pq| / (2 sin theta), so that pq subtends the angle theta from the circle about c';
-/// when the circumcenter is at most as far from m as c', the circumcenter itself. Inserting it
-/// instead of the circumcenter gives fewer triangles at the same bound. Throws gq::Error if the
-/// triangle is degenerate.
+/// Üngör's off-center of a triangle for an angle bound theta. With pq the shortest edge (chosen
+/// exactly; ties go to ab, then bc) and m its midpoint: the point c' on the bisector of pq, on the
+/// circumcenter's side, such that the triangle p q c' has the angle theta at c' (so its
+/// circumradius is |pq| / (2 sin theta)): |c' - m| = |pq| cot(theta / 2) / 2. When the
+/// circumcenter is at most as far from m as c' (exactly when the triangle's smallest angle is at
+/// least theta / 2; decided exactly), the circumcenter itself, as circumcenter() returns it.
+/// Inserting it instead of the circumcenter gives fewer triangles at the same bound.
+/// theta is taken as asin(sqrt(bound.sin2_upper())): exactly theta for 30 and 60 degrees, otherwise
+/// larger by a relative 1e-14 at most, so the angle at c' is never below the bound. Throws gq::Error
+/// if the triangle is degenerate.
 Approx2 off_center(const Triangle2& t, const AngleBound& bound);
 
 /// The crossing point of two segments that cross properly or meet at a single interior point of

@@ -10,8 +10,10 @@
 //             at most half an ulp, including underflow to subnormals and overflow to infinity);
 //             a zero point operand of * gives an exact zero.
 // Empty intervals do not exist; NaN operands give the whole line [-inf, inf] (nothing certified).
+// Bounds are never NaN, so min and max below are plain comparisons (no libm fmin/fmax calls).
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -78,7 +80,7 @@ class Interval {
   double width() const noexcept { return next_up(hi_ - lo_); }
   /// The largest distance from x to a point of the interval, rounded up. Pre: x finite.
   double max_distance(double x) const noexcept {
-    const double d = std::fmax(hi_ - x, x - lo_);
+    const double d = std::max(hi_ - x, x - lo_);
     return next_up(d);
   }
 
@@ -97,8 +99,8 @@ class Interval {
     if ((a.lo_ == 0.0 && a.hi_ == 0.0) || (b.lo_ == 0.0 && b.hi_ == 0.0)) return {};
     const double p1 = a.lo_ * b.lo_, p2 = a.lo_ * b.hi_, p3 = a.hi_ * b.lo_, p4 = a.hi_ * b.hi_;
     if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return whole();  // 0 * inf
-    return from_bounds(next_down(std::fmin(std::fmin(p1, p2), std::fmin(p3, p4))),
-                       next_up(std::fmax(std::fmax(p1, p2), std::fmax(p3, p4))));
+    return from_bounds(next_down(std::min(std::min(p1, p2), std::min(p3, p4))),
+                       next_up(std::max(std::max(p1, p2), std::max(p3, p4))));
   }
   /// Division; whole() when b contains zero.
   friend Interval operator/(Interval a, Interval b) noexcept {
@@ -106,8 +108,8 @@ class Interval {
     if (a.lo_ == 0.0 && a.hi_ == 0.0) return {};
     const double q1 = a.lo_ / b.lo_, q2 = a.lo_ / b.hi_, q3 = a.hi_ / b.lo_, q4 = a.hi_ / b.hi_;
     if (std::isnan(q1) || std::isnan(q2) || std::isnan(q3) || std::isnan(q4)) return whole();
-    return from_bounds(next_down(std::fmin(std::fmin(q1, q2), std::fmin(q3, q4))),
-                       next_up(std::fmax(std::fmax(q1, q2), std::fmax(q3, q4))));
+    return from_bounds(next_down(std::min(std::min(q1, q2), std::min(q3, q4))),
+                       next_up(std::max(std::max(q1, q2), std::max(q3, q4))));
   }
   Interval& operator+=(Interval b) noexcept { return *this = *this + b; }
   Interval& operator-=(Interval b) noexcept { return *this = *this - b; }
@@ -117,27 +119,27 @@ class Interval {
   /// x^2, tighter than x * x when x straddles zero (the result is never negative).
   friend Interval square(Interval a) noexcept {
     const double l = std::fabs(a.lo_), h = std::fabs(a.hi_);
-    const double mx = std::fmax(l, h);
-    const double mn = (a.lo_ <= 0.0 && a.hi_ >= 0.0) ? 0.0 : std::fmin(l, h);
+    const double mx = std::max(l, h);
+    const double mn = (a.lo_ <= 0.0 && a.hi_ >= 0.0) ? 0.0 : std::min(l, h);
     if (mx == 0.0) return {};
     const double lo2 = mn * mn;
-    return from_bounds(lo2 == 0.0 ? 0.0 : std::fmax(0.0, next_down(lo2)), next_up(mx * mx));
+    return from_bounds(lo2 == 0.0 ? 0.0 : std::max(0.0, next_down(lo2)), next_up(mx * mx));
   }
   /// sqrt over the non-negative part of a; whole() if a is entirely negative.
   friend Interval sqrt(Interval a) noexcept {
     if (a.hi_ < 0.0) return whole();
-    const double l = a.lo_ <= 0.0 ? 0.0 : std::fmax(0.0, next_down(std::sqrt(a.lo_)));
+    const double l = a.lo_ <= 0.0 ? 0.0 : std::max(0.0, next_down(std::sqrt(a.lo_)));
     const double h = a.hi_ == 0.0 ? 0.0 : next_up(std::sqrt(a.hi_));
     return from_bounds(l, h);
   }
   friend Interval abs(Interval a) noexcept {
     if (a.lo_ >= 0.0) return a;
     if (a.hi_ <= 0.0) return -a;
-    return from_bounds(0.0, std::fmax(-a.lo_, a.hi_));
+    return from_bounds(0.0, std::max(-a.lo_, a.hi_));
   }
   /// The smallest interval holding both.
   friend Interval hull(Interval a, Interval b) noexcept {
-    return from_bounds(std::fmin(a.lo_, b.lo_), std::fmax(a.hi_, b.hi_));
+    return from_bounds(std::min(a.lo_, b.lo_), std::max(a.hi_, b.hi_));
   }
 
  private:
