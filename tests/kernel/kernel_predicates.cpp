@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "exact_oracle.hpp"
+#include "kernel_oracle.hpp"
 
 namespace {
 
@@ -136,55 +137,12 @@ BOOST_AUTO_TEST_SUITE_END()
 // Segment classification against a brute-force rational oracle.
 
 namespace {
-
-struct QPoint {
-  mpq_class x, y;
-};
-bool operator==(const QPoint& a, const QPoint& b) { return a.x == b.x && a.y == b.y; }
-
-// The set of common points of two closed segments: empty, one point, or a segment (collinear overlap).
-// Computed by parametrising with rationals, independently of the kernel.
-struct Common {
-  int count = 0;  // 0, 1 or 2 (2 = infinitely many)
-  QPoint p;
-};
-
+using gq::testing::QPoint;
+using Common = gq::testing::CommonPoints;
 Common common_points(const Segment2& s, const Segment2& t) {
-  const QPoint a{q(s.a.x), q(s.a.y)}, b{q(s.b.x), q(s.b.y)}, c{q(t.a.x), q(t.a.y)}, d{q(t.b.x), q(t.b.y)};
-  auto on = [](const QPoint& p, const QPoint& u, const QPoint& v) {  // p on closed segment uv
-    const mpq_class cr = (u.x - p.x) * (v.y - p.y) - (u.y - p.y) * (v.x - p.x);
-    const mpq_class dt = (u.x - p.x) * (v.x - p.x) + (u.y - p.y) * (v.y - p.y);
-    return cr == 0 && dt <= 0;
-  };
-  Common out;
-  const mpq_class rx = b.x - a.x, ry = b.y - a.y, sx = d.x - c.x, sy = d.y - c.y;
-  const mpq_class den = rx * sy - ry * sx;
-  if (den != 0) {
-    const mpq_class tn = ((c.x - a.x) * sy - (c.y - a.y) * sx) / den;
-    const mpq_class un = ((c.x - a.x) * ry - (c.y - a.y) * rx) / den;
-    if (tn >= 0 && tn <= 1 && un >= 0 && un <= 1) {
-      out.count = 1;
-      out.p = {a.x + tn * rx, a.y + tn * ry};
-    }
-    return out;
-  }
-  // Parallel (or degenerate): collect the endpoints lying on the other segment.
-  std::vector<QPoint> pts;
-  for (const QPoint& p : {a, b})
-    if (on(p, c, d)) pts.push_back(p);
-  for (const QPoint& p : {c, d})
-    if (on(p, a, b)) pts.push_back(p);
-  for (const QPoint& p : pts) {
-    if (out.count == 0) {
-      out.count = 1;
-      out.p = p;
-    } else if (!(p == out.p)) {
-      out.count = 2;
-    }
-  }
-  return out;
+  return gq::testing::common_points(gq::testing::qpoint(s.a.data()), gq::testing::qpoint(s.b.data()),
+                                    gq::testing::qpoint(t.a.data()), gq::testing::qpoint(t.b.data()));
 }
-
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(segment_classification)

@@ -1,0 +1,79 @@
+# The gqmesh command line: exit statuses and messages, checked through run_cli.cmake; and a Boost.Test
+# suite for the predicate-case reader behind `gqmesh predicates`, which also checks every case of the
+# bundled examples/hard-cases.txt against the mpq oracle.
+set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+set(hard_cases ${PROJECT_SOURCE_DIR}/examples/hard-cases.txt)
+
+# gq_cli_test(<name> EXIT <status> [ARGS <arg>...] [STDIN <file>] [STDOUT <regex>] [STDERR <regex>]
+#             [QUIET])   QUIET: nothing may be written to stderr.
+function(gq_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "QUIET" "EXIT;STDIN;STDOUT;STDERR" "ARGS")
+  string(REPLACE ";" "|" args "${arg_ARGS}")
+  set(defs "-DEXE=$<TARGET_FILE:gqmesh>" "-DARGS=${args}" "-DEXPECT_EXIT=${arg_EXIT}")
+  if(DEFINED arg_STDIN)
+    list(APPEND defs "-DSTDIN=${arg_STDIN}")
+  endif()
+  if(DEFINED arg_STDOUT)
+    list(APPEND defs "-DSTDOUT_MATCHES=${arg_STDOUT}")
+  endif()
+  if(DEFINED arg_STDERR)
+    list(APPEND defs "-DSTDERR_MATCHES=${arg_STDERR}")
+  endif()
+  if(arg_QUIET)
+    list(APPEND defs "-DSTDERR_EMPTY=ON")
+  endif()
+  add_test(NAME tools.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${run_cli})
+  set_tests_properties(tools.${name} PROPERTIES LABELS "unit;tools;cli" TIMEOUT 120)
+endfunction()
+
+string(REPLACE "." "[.]" version_regex "${PROJECT_VERSION}")
+gq_cli_test(cli_version_prints_the_version EXIT 0 ARGS --version STDOUT "^gqmesh ${version_regex}\n$" QUIET)
+gq_cli_test(cli_help_exits_0 EXIT 0 ARGS --help STDOUT "Usage:.*gqmesh predicates FILE.*Exit status" QUIET)
+gq_cli_test(cli_without_arguments_prints_usage_and_exits_2 EXIT 2 STDERR "Usage:")
+gq_cli_test(cli_unknown_command_exits_2 EXIT 2 ARGS frobnicate STDERR "frobnicate")
+gq_cli_test(cli_predicates_without_file_exits_2 EXIT 2 ARGS predicates STDERR "FILE")
+
+gq_cli_test(cli_predicates_on_hard_cases_exits_0 EXIT 0 ARGS predicates ${hard_cases}
+            STDOUT "\n[0-9]+ cases; the plain double determinant gets [0-9]+ of them wrong\n$" QUIET)
+# One line per case: line number, predicate, exact sign (signs plain from the geometry).
+set(obvious_output "^ +2 orient2d +exact [+]1[^\n]*\n +3 orient2d +exact -1[^\n]*\n +4 orient2d +exact [+]0[^\n]*\n\
+ +5 incircle +exact [+]1[^\n]*\n +6 incircle +exact -1[^\n]*\n +7 orient3d +exact [+]1[^\n]*\n\
+ +8 insphere +exact [+]1[^\n]*\n7 cases")
+gq_cli_test(cli_predicates_prints_the_exact_signs EXIT 0 ARGS predicates ${inputs}/obvious_signs.txt
+            STDOUT "${obvious_output}" QUIET)
+gq_cli_test(cli_predicates_reads_standard_input EXIT 0 ARGS predicates - STDIN ${inputs}/obvious_signs.txt
+            STDOUT "${obvious_output}" QUIET)
+gq_cli_test(cli_predicates_accepts_an_empty_file EXIT 0 ARGS predicates ${inputs}/empty.txt
+            STDOUT "^0 cases" QUIET)
+gq_cli_test(cli_predicates_accepts_a_file_of_comments EXIT 0 ARGS predicates ${inputs}/comments_only.txt
+            STDOUT "^0 cases" QUIET)
+
+# Bad input: exit status 1 and one message naming the file and the line.
+gq_cli_test(cli_predicates_rejects_a_nan_coordinate EXIT 1 ARGS predicates ${inputs}/nan_coordinate.txt
+            STDERR "nan_coordinate[.]txt:3: .*finite")
+gq_cli_test(cli_predicates_rejects_an_infinite_coordinate EXIT 1 ARGS predicates ${inputs}/inf_coordinate.txt
+            STDERR "inf_coordinate[.]txt:4: .*finite")
+gq_cli_test(cli_predicates_rejects_too_few_coordinates EXIT 1 ARGS predicates ${inputs}/too_few_coordinates.txt
+            STDERR "too_few_coordinates[.]txt:1: .*12")
+gq_cli_test(cli_predicates_rejects_too_many_coordinates EXIT 1 ARGS predicates ${inputs}/too_many_coordinates.txt
+            STDERR "too_many_coordinates[.]txt:1: .*6")
+gq_cli_test(cli_predicates_rejects_an_unknown_predicate EXIT 1 ARGS predicates ${inputs}/unknown_predicate.txt
+            STDERR "unknown_predicate[.]txt:2: .*orient4d")
+gq_cli_test(cli_predicates_rejects_a_malformed_number EXIT 1 ARGS predicates ${inputs}/malformed_number.txt
+            STDERR "malformed_number[.]txt:1: .*0[.]2[.]5")
+gq_cli_test(cli_predicates_rejects_an_overflowing_number EXIT 1 ARGS predicates ${inputs}/overflowing_number.txt
+            STDERR "overflowing_number[.]txt:2: .*1e400")
+gq_cli_test(cli_predicates_rejects_a_missing_file EXIT 1 ARGS predicates ${CMAKE_CURRENT_BINARY_DIR}/no-such-file.txt
+            STDERR "no-such-file[.]txt")
+
+# The reader and the sign functions of `gqmesh predicates`, linked from the tool's own source.
+add_executable(test_tools test_predicate_cases.cpp ${PROJECT_SOURCE_DIR}/tools/predicate_cases.cpp)
+target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools ${CMAKE_CURRENT_SOURCE_DIR}/../predicates)
+target_link_libraries(test_tools PRIVATE gq::kernel gq_test_support Boost::unit_test_framework)
+target_compile_definitions(test_tools PRIVATE BOOST_TEST_DYN_LINK GQ_HARD_CASES_FILE="${hard_cases}")
+gq_target_options(test_tools)
+foreach(suite hard_cases_file predicate_case_reader case_signs)
+  add_test(NAME tools.${suite} COMMAND test_tools --run_test=${suite} --log_level=message)
+  set_tests_properties(tools.${suite} PROPERTIES LABELS "unit;tools" TIMEOUT 300)
+endforeach()
