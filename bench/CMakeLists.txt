@@ -1,0 +1,44 @@
+# Side-by-side benchmarks. CGAL (header-only, libcgal-dev) is a bench-only dependency: when it is not
+# found the comparators are replaced by stubs and the bench measures gqmesh against the plain floor.
+#
+#   cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DGQ_BUILD_BENCH=ON
+#   cmake --build build-bench --target gq_bench_predicates
+#   build-bench/bench/gq_bench_predicates
+#
+# See docs/performance.md for the results.
+
+add_executable(gq_bench_predicates
+  predicates_bench.cpp
+  cases.cpp
+  gq_loops.cpp
+  plain.cpp
+  filter_stats.cpp)
+gq_target_options(gq_bench_predicates)
+target_link_libraries(gq_bench_predicates PRIVATE gq::predicates)
+
+# The floor is the scalar cost of one call: keep the compiler from vectorising the plain loops across
+# calls (a mesher calls one predicate at a time), which it cannot do for the other two anyway.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(plain.cpp PROPERTIES COMPILE_OPTIONS "-fno-tree-vectorize;-fno-tree-slp-vectorize")
+endif()
+
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  message(STATUS "gqmesh bench: CGAL ${CGAL_VERSION} found, building the CGAL comparators")
+  # A library of its own so that CGAL's compile options (-frounding-math) stay out of the gqmesh and
+  # plain loops.
+  add_library(gq_bench_cgal STATIC cgal_comparators.cpp)
+  gq_target_options(gq_bench_cgal)
+  target_link_libraries(gq_bench_cgal PRIVATE CGAL::CGAL)
+  target_link_libraries(gq_bench_predicates PRIVATE gq_bench_cgal)
+else()
+  message(STATUS "gqmesh bench: CGAL not found, the CGAL comparators are not built")
+  target_sources(gq_bench_predicates PRIVATE no_cgal.cpp)
+endif()
+
+# With the tests on, a short run doubles as a cross-check: the exit status is 1 if gqmesh and CGAL
+# disagree on any sign (both claim exactness, so one of them would have a bug).
+if(GQ_BUILD_TESTS)
+  add_test(NAME bench.predicates.agreement COMMAND gq_bench_predicates --n 1024 --reps 1 --budget 0)
+  set_tests_properties(bench.predicates.agreement PROPERTIES LABELS "bench" TIMEOUT 300)
+endif()

@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""Writes the seed corpus fuzz/corpus/<target>/seed-* (the byte layout is decode.hpp's).
+
+Deterministic: rerunning rewrites the same files. Regression inputs (regression-*) are left alone.
+Usage: fuzz/make_seeds.py [CORPUS_DIR]   (default: the corpus/ directory next to this script)
+"""
+import os
+import random
+import struct
+import sys
+
+TARGETS = {  # name: (dimension, number of points)
+    "fuzz_orient2d": (2, 3),
+    "fuzz_incircle": (2, 4),
+    "fuzz_orient3d": (3, 4),
+    "fuzz_insphere": (3, 5),
+}
+RAW, GRID, WIDE, NUDGE, DUPLICATE = range(5)
+POISON = 0x08
+
+
+def raw(points):
+    return bytes([RAW]) + b"".join(struct.pack("<d", x) for p in points for x in p)
+
+
+def grid(ints, width_code=3, scale=134, offset=0, bits=8):
+    """ints: integer coordinates, stored in `bits` bits; width_code 0..3 decodes 2, 3, 4, 8 bits."""
+    mask = (1 << bits) - 1
+    return bytes([GRID, width_code, scale, offset]) + bytes((v & mask) for p in ints for v in p)
+
+
+def wide(coords, base, spread):
+    """coords: (exponent byte, 16-bit word: bit 15 sign, bit 14 special, low 14 bits mantissa)."""
+    out = bytes([WIDE, base, spread])
+    for e, m in coords:
+        out += bytes([e]) + struct.pack("<H", m)
+    return out
+
+
+def checks(rng):
+    """The trailing bytes check.hpp reads: permutation, axes, power-of-two scale."""
+    return bytes([rng.randrange(256), rng.randrange(256), rng.randrange(256)])
+
+
+def seeds(dim, n, rng):
+    out = {}
+    rnd = lambda k: bytes(rng.randrange(256) for _ in range(k))
+
+    def add(name, data):  # data, then the bytes the checks read
+        out[name] = data + checks(rng)
+
+    # raw: simple, degenerate and extreme doubles.
+    simplex = [[0.0] * dim] + [[1.0 if j == i else 0.0 for j in range(dim)] for i in range(dim)]
+    extra = [[0.25 + 0.125 * j for j in range(dim)], [0.5] * dim]
+    pts = (simplex + extra)[:n]
+    add("raw-unit-simplex", raw(pts))
+    add("raw-collinear-large", raw([[1e300 * (i + 1)] * dim for i in range(n)]))
+    add("raw-subnormal", raw([[5e-324 * (i + 1 + j) for j in range(dim)] for i in range(n)]))
+    dbl_max = 1.7976931348623157e308
+    add("raw-near-dbl-max",
+        raw([[(-1) ** (i + j) * dbl_max / (1 + (i == j)) for j in range(dim)] for i in range(n)]))
+    add("raw-tiny-and-huge", raw([[1e-300 if (i + j) % 2 else 1e300 for j in range(dim)] for i in range(n)]))
+    add("raw-offset-1e15", raw([[1e15 + rng.randrange(-4, 5) * 0.125 for _ in range(dim)] for _ in range(n)]))
+    nan_pts = [list(p) for p in pts]
+    nan_pts[n - 1][0] = float("nan")
+    add("raw-nan", raw(nan_pts))
+    inf_pts = [list(p) for p in pts]
+    inf_pts[0][dim - 1] = float("-inf")
+    add("raw-minus-inf", raw(inf_pts))
+    for k in range(3):
+        add(f"raw-random-{k}", bytes([RAW]) + rnd(8 * dim * n))
+
+    # grid: exact degeneracies at several scales and offsets.
+    on_line = [[i * (j + 1) for j in range(dim)] for i in range(n)]  # all on one line
+    square = [[0, 0], [4, 0], [4, 4], [0, 4], [2, 2]]  # incircle: cocircular first four
+    cube = [[0, 0, 0], [2, 0, 0], [0, 2, 0], [0, 0, 2], [2, 2, 0]]  # insphere: cospherical
+    pythagorean = [[5, 0], [3, 4], [-4, 3], [0, -5]]
+    add("grid-collinear", grid(on_line))
+    add("grid-collinear-subnormal", grid(on_line, scale=0))
+    add("grid-collinear-huge", grid(on_line, scale=255))
+    add("grid-collinear-offset-2p52", grid(on_line, offset=0x80 | 52))
+    if dim == 2:
+        add("grid-cocircular-square", grid(square[:n]))
+        add("grid-cocircular-pythagorean", grid(pythagorean[:n], scale=40))
+        add("grid-cocircular-offset-2p40", grid(pythagorean[:n], offset=0x80 | 0x40 | 40))
+    else:
+        add("grid-cospherical-cube", grid(cube[:n]))
+        add("grid-cospherical-cube-subnormal", grid(cube[:n], scale=0))
+        coplanar = [[i % 3, i // 3, 0] for i in range(n)]
+        add("grid-coplanar-offset-2p45", grid(coplanar, offset=0x80 | 45))
+    for width in range(4):
+        header = bytes([GRID, width, rng.randrange(256), rng.randrange(256)])
+        add(f"grid-random-width{width}", header + rnd(dim * n))
+
+    # wide: one exponent regime per file, and mixtures.
+    m = lambda: rng.randrange(1, 1 << 14) | (0x8000 if rng.randrange(2) else 0)
+    add("wide-all-subnormal", wide([(128, m()) for _ in range(dim * n)], 0, 0))
+    smallest = [(128, 1 | (0x8000 if i % 3 == 0 else 0)) for i in range(dim * n)]
+    add("wide-smallest-subnormal", wide(smallest, 0, 0))
+    add("wide-near-dbl-max", wide([(128, m() | 0x3f00) for _ in range(dim * n)], 255, 0))
+    add("wide-mixed-tiny-huge", wide([(255 if i % 2 else 0, m()) for i in range(dim * n)], 128, 255))
+    add("wide-moderate-spread", wide([(rng.randrange(256), m()) for _ in range(dim * n)], 128, 8))
+    special = lambda: 0x4000 | rng.randrange(10) | (0x8000 if rng.randrange(2) else 0)
+    add("wide-specials", wide([(0, special()) for _ in range(dim * n)], 0, 0))
+    add("wide-random", bytes([WIDE]) + rnd(2 + 3 * dim * n))
+
+    # nudge: degenerate sets built in double, then a few ulps off.
+    per_point = 2 if dim == 2 else 3  # round: parameter bytes + mirror byte
+    flat = (n - 1) * dim + (n - 2)
+    shape_bytes = n * per_point if n == dim + 2 else flat
+    # (name, centre exponent byte, radius byte, precision byte, nudge kind: 0x80 ulps, 0xc0 grid steps)
+    for name, ce, rb, precision, kind in [
+            ("moderate", 131, 0x80 | 8, 0, 0x80), ("offset-large-radius-small", 200, 0x80 | 60, 0, 0x80),
+            ("subnormal", 2, 0x80 | 0, 0, 0x80), ("huge", 253, 0x80 | 4, 0, 0x80),
+            ("independent", 60, 0x40, 0, 0x80), ("10-bits", 131, 0x80 | 8, 0x80 | 9, 0xc0),
+            ("26-bits", 100, 0x80 | 20, 0x80 | 25, 0xc0), ("40-bits-ulps", 160, 0x80 | 8, 0x80 | 39, 0x80),
+            ("52-bits", 131, 0x80 | 30, 0x80 | 51, 0xc0)]:
+        centre = rnd(2 * dim)
+        nudges = bytes(rng.choice([0, kind | rng.randrange(8)]) for _ in range(dim * n))
+        add(f"nudge-{name}", bytes([NUDGE, ce, rb, precision]) + centre + rnd(shape_bytes) + nudges)
+    add("nudge-unnudged", bytes([NUDGE, 131, 0x80 | 8, 0]) + rnd(2 * dim) + rnd(shape_bytes) + bytes(dim * n))
+    add("nudge-20-bits-unnudged",
+        bytes([NUDGE, 131, 0x80 | 8, 0x80 | 19]) + rnd(2 * dim) + rnd(shape_bytes) + bytes(dim * n))
+
+    # duplicate: each base mode, with point and coordinate copies.
+    for base in range(4):
+        header = bytes([DUPLICATE, rng.randrange(1, 256), rng.randrange(256), 0, 0, base])
+        add(f"duplicate-base{base}", header + rnd(8 * dim * n))
+    add("duplicate-shared-coordinates", bytes([DUPLICATE, 0, 0, 0x55, 0x55, GRID]) + rnd(3 + dim * n))
+
+    # poison: a NaN or Inf after each mode's decoding.
+    for mode in range(5):
+        body = {RAW: raw(pts)[1:], GRID: grid(on_line)[1:]}.get(mode, rnd(40))
+        out[f"poison-mode{mode}"] = bytes([mode | POISON]) + body + bytes([rng.randrange(256)])
+    return out
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    corpus = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "corpus")
+    for target, (dim, n) in TARGETS.items():
+        rng = random.Random(target)
+        d = os.path.join(corpus, target)
+        os.makedirs(d, exist_ok=True)
+        for name in os.listdir(d):
+            if name.startswith("seed-"):
+                os.remove(os.path.join(d, name))
+        for name, data in seeds(dim, n, rng).items():
+            with open(os.path.join(d, "seed-" + name), "wb") as f:
+                f.write(data)
+
+
+if __name__ == "__main__":
+    main()
