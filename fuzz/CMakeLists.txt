@@ -1,4 +1,5 @@
-# Fuzz targets: one per predicate, differential against the GMP oracle of tests/support.
+# Fuzz targets: one per predicate, and one for the kernel's predicates and constructions, each
+# differential against the exact oracles of tests/support.
 #
 # Each target builds two ways:
 #   fuzz_<name>_replay  always, with any compiler: replay_main.cpp runs the target over files and
@@ -7,7 +8,9 @@
 #                       UndefinedBehaviorSanitizer, linked with a coverage-instrumented copy of the
 #                       predicates so that libFuzzer sees their branches. fuzz/campaign runs these.
 
-set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere)
+set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere fuzz_kernel)
+# The library each target exercises (the kernel target needs the kernel, which brings the predicates).
+set(GQ_FUZZ_LIB_fuzz_kernel kernel)
 
 # The oracle: tests/CMakeLists.txt defines gq_test_support when the tests are on; otherwise the same
 # include directory and GMP's C++ interface are attached directly.
@@ -25,7 +28,11 @@ enable_testing()
 
 foreach(target IN LISTS GQ_FUZZ_TARGETS)
   add_executable(${target}_replay ${target}.cpp replay_main.cpp)
-  target_link_libraries(${target}_replay PRIVATE gq::predicates)
+  if(GQ_FUZZ_LIB_${target} STREQUAL "kernel")
+    target_link_libraries(${target}_replay PRIVATE gq::kernel)
+  else()
+    target_link_libraries(${target}_replay PRIVATE gq::predicates)
+  endif()
   gq_fuzz_link_oracle(${target}_replay)
   gq_target_options(${target}_replay)
   add_test(NAME ${target}_replay COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
@@ -60,35 +67,45 @@ endif()
 
 set(GQ_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
-# The predicates again, from the same sources and with the same settings as gq_predicates, plus
-# coverage instrumentation and the sanitizers.
-get_target_property(pred_dir gq_predicates SOURCE_DIR)
-get_target_property(pred_sources gq_predicates SOURCES)
-set(pred_paths "")
-foreach(src IN LISTS pred_sources)
-  cmake_path(ABSOLUTE_PATH src BASE_DIRECTORY ${pred_dir} OUTPUT_VARIABLE path)
-  list(APPEND pred_paths ${path})
-endforeach()
-add_library(gq_fuzz_predicates STATIC ${pred_paths})
-foreach(prop INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS)
-  get_target_property(value gq_predicates ${prop})
-  if(value)
-    set_property(TARGET gq_fuzz_predicates PROPERTY ${prop} ${value})
+# A library again, from the same sources and with the same settings, plus coverage instrumentation
+# and the sanitizers, so that libFuzzer sees its branches: gq_fuzz_predicates from gq_predicates and
+# gq_fuzz_kernel from gq_kernel (linked with gq_fuzz_predicates instead of gq_predicates).
+function(gq_fuzz_instrumented_copy original copy)
+  get_target_property(dir ${original} SOURCE_DIR)
+  get_target_property(sources ${original} SOURCES)
+  set(paths "")
+  foreach(src IN LISTS sources)
+    cmake_path(ABSOLUTE_PATH src BASE_DIRECTORY ${dir} OUTPUT_VARIABLE path)
+    list(APPEND paths ${path})
+  endforeach()
+  add_library(${copy} STATIC ${paths})
+  foreach(prop INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS)
+    get_target_property(value ${original} ${prop})
+    if(value)
+      set_property(TARGET ${copy} PROPERTY ${prop} ${value})
+    endif()
+  endforeach()
+  get_target_property(links ${original} LINK_LIBRARIES)
+  if(links)
+    list(TRANSFORM links REPLACE "^gq::predicates$" gq_fuzz_predicates)
+    target_link_libraries(${copy} PUBLIC ${links})
   endif()
-endforeach()
-get_target_property(pred_links gq_predicates LINK_LIBRARIES)
-if(pred_links)
-  target_link_libraries(gq_fuzz_predicates PRIVATE ${pred_links})
-endif()
-get_target_property(pred_interface_includes gq_predicates INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(gq_fuzz_predicates PUBLIC ${pred_interface_includes})
-gq_target_options(gq_fuzz_predicates)
-gq_exact_fp(gq_fuzz_predicates)
-target_compile_options(gq_fuzz_predicates PRIVATE -fsanitize=fuzzer-no-link ${GQ_FUZZ_SANITIZERS})
+  get_target_property(interface_includes ${original} INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(${copy} PUBLIC ${interface_includes})
+  gq_target_options(${copy})
+  gq_exact_fp(${copy})
+  target_compile_options(${copy} PRIVATE -fsanitize=fuzzer-no-link ${GQ_FUZZ_SANITIZERS})
+endfunction()
+gq_fuzz_instrumented_copy(gq_predicates gq_fuzz_predicates)
+gq_fuzz_instrumented_copy(gq_kernel gq_fuzz_kernel)
 
 foreach(target IN LISTS GQ_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE gq_fuzz_predicates)
+  if(GQ_FUZZ_LIB_${target} STREQUAL "kernel")
+    target_link_libraries(${target} PRIVATE gq_fuzz_kernel)
+  else()
+    target_link_libraries(${target} PRIVATE gq_fuzz_predicates)
+  endif()
   gq_fuzz_link_oracle(${target})
   gq_target_options(${target})
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${GQ_FUZZ_SANITIZERS})

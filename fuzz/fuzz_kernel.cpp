@@ -57,10 +57,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The predicates may answer anything; the constructions must refuse.
     (void)gq::dot_sign(a, b, c);
     (void)gq::classify({a, b}, {c, d});
-    try {
-      (void)gq::circumcenter(gq::Triangle2{a, b, c});
-      fail("circumcenter accepted a non-finite coordinate", p);
-    } catch (const gq::Error&) {
+    (void)gq::compare_squared_distance(a, b, c, d);
+    (void)gq::smallest_angle_below({a, b, c}, gq::AngleBound(30.0));
+    if (!gq::is_finite(a) || !gq::is_finite(b) || !gq::is_finite(c)) {
+      try {
+        (void)gq::circumcenter(gq::Triangle2{a, b, c});
+        fail("circumcenter accepted a non-finite coordinate", p);
+      } catch (const gq::Error&) {
+      }
     }
     return 0;
   }
@@ -125,7 +129,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (gq::orientation(a, b, *exact) != gq::Sign::zero || gq::orientation(c, d, *exact) != gq::Sign::zero)
         fail("constructed point not on its lines", p);
       const int o = sgn((qa.x - truth.p.x) * (qc.y - truth.p.y) - (qa.y - truth.p.y) * (qc.x - truth.p.x));
-      if (gq::to_int(gq::orientation(a, *exact, c)) != o) fail("orientation with a constructed point", p);
+      if (gq::to_int(gq::orientation(a, c, *exact)) != o) fail("orientation with a constructed point", p);
       try {
         const auto rounded = gq::intersection({a, b}, {c, d});
         if (!rounded || !within(rounded->point, rounded->error, truth.p)) fail("intersection error bound", p);

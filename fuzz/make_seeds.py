@@ -14,6 +14,7 @@ TARGETS = {  # name: (dimension, number of points)
     "fuzz_incircle": (2, 4),
     "fuzz_orient3d": (3, 4),
     "fuzz_insphere": (3, 5),
+    "fuzz_kernel": (2, 4),  # four planar points; the first trailing byte picks the operation
 }
 RAW, GRID, WIDE, NUDGE, DUPLICATE = range(5)
 POISON = 0x08

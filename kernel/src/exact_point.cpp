@@ -23,6 +23,14 @@ StageCounters incircle_constructed("incircle (constructed points)", {"double pre
 
 namespace {
 
+// A plain point with a NaN or Inf coordinate: the rational stage cannot take it (GMP traps), and the
+// answer for it is zero, as for the predicates of <gq/predicates.hpp>.
+bool any_nonfinite(std::initializer_list<PointRef2> ps) {
+  for (const PointRef2& p : ps)
+    if (!p.is_exact() && !is_finite(p.plain())) return true;
+  return false;
+}
+
 bool all_plain(std::initializer_list<PointRef2> ps) {
   for (const PointRef2& p : ps)
     if (p.is_exact() && !p.exact().is_representable()) return false;
@@ -53,7 +61,10 @@ Sign orientation(PointRef2 a, PointRef2 b, PointRef2 c) {
         return static_cast<UncertainSign>(to_int(orientation(a.approx(), b.approx(), c.approx())));
       },
       [&] { return orient_det(a.ix(), a.iy(), b.ix(), b.iy(), c.ix(), c.iy()).sign(); },
-      [&] { return sign_of(Rational(orient_det(a.rx(), a.ry(), b.rx(), b.ry(), c.rx(), c.ry()))); });
+      [&] {
+        if (any_nonfinite({a, b, c})) return Sign::zero;
+        return sign_of(Rational(orient_det(a.rx(), a.ry(), b.rx(), b.ry(), c.rx(), c.ry())));
+      });
 }
 
 Sign incircle(PointRef2 a, PointRef2 b, PointRef2 c, PointRef2 d) {
@@ -69,6 +80,7 @@ Sign incircle(PointRef2 a, PointRef2 b, PointRef2 c, PointRef2 d) {
             .sign();
       },
       [&] {
+        if (any_nonfinite({a, b, c, d})) return Sign::zero;
         return sign_of(incircle_det(a.rx(), a.ry(), b.rx(), b.ry(), c.rx(), c.ry(), d.rx(), d.ry(),
                                     [](const Rational& v) { return Rational(v * v); }));
       });

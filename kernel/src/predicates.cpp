@@ -84,7 +84,16 @@ UncertainSign dot_filter(const Point2& a, const Point2& b, const Point2& c) noex
 
 Rational rat(double x) { return Rational(x); }
 
+// Non-finite coordinates never reach the rational stages (GMP traps on them): like the predicates
+// of <gq/predicates.hpp>, the kernel's answer for them is zero.
+bool finite(std::initializer_list<Point2> ps) {
+  for (const Point2& p : ps)
+    if (!is_finite(p)) return false;
+  return true;
+}
+
 Sign dot_exact(const Point2& a, const Point2& b, const Point2& c) {
+  if (!finite({a, b, c})) return Sign::zero;
   const Rational v = (rat(a.x) - rat(b.x)) * (rat(c.x) - rat(b.x)) + (rat(a.y) - rat(b.y)) * (rat(c.y) - rat(b.y));
   return sign_of(v);
 }
@@ -100,6 +109,7 @@ UncertainSign squared_distance_filter(const Point2& p, const Point2& q, const Po
 }
 
 Sign squared_distance_exact(const Point2& p, const Point2& q, const Point2& r, const Point2& s) {
+  if (!finite({p, q, r, s})) return Sign::zero;
   const Rational dx1 = rat(p.x) - rat(q.x), dy1 = rat(p.y) - rat(q.y);
   const Rational dx2 = rat(r.x) - rat(s.x), dy2 = rat(r.y) - rat(s.y);
   return sign_of(Rational(dx1 * dx1 + dy1 * dy1 - dx2 * dx2 - dy2 * dy2));
@@ -211,6 +221,7 @@ UncertainSign angle_interval(const Point2& a, const Point2& b, const Point2& c, 
 
 Sign angle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& p, const Point2& q, const Point2& r,
                  double s2) {
+  if (!finite({a, b, c})) return Sign::zero;
   const Rational d = (rat(a.x) - rat(c.x)) * (rat(b.y) - rat(c.y)) - (rat(a.y) - rat(c.y)) * (rat(b.x) - rat(c.x));
   const Rational la = (rat(p.x) - rat(q.x)) * (rat(p.x) - rat(q.x)) + (rat(p.y) - rat(q.y)) * (rat(p.y) - rat(q.y));
   const Rational lb = (rat(q.x) - rat(r.x)) * (rat(q.x) - rat(r.x)) + (rat(q.y) - rat(r.y)) * (rat(q.y) - rat(r.y));

@@ -254,8 +254,10 @@ int insphere_in_window(const double* a, const double* b, const double* c, const 
 // ---------------------------------------------------------------------------------------------
 // Entry points from the inline filters.
 
-int orient2d_exact(const double* a, const double* b, const double* c) noexcept {
+int orient2d_slow(const double* a, const double* b, const double* c, double det,
+                 double bound) noexcept {
   const double* const in[3] = {a, b, c};
+  if (certified_zero<3, 2>(in, 2, det, bound)) return 0;
   double p[6];
   int lsb = 0;
   switch (gate<3, 2>(in, window_for_degree(2), p, &lsb)) {
@@ -267,8 +269,15 @@ int orient2d_exact(const double* a, const double* b, const double* c) noexcept {
   return orient2d_in_window(p, p + 2, p + 4, lsb);
 }
 
-int orient3d_exact(const double* a, const double* b, const double* c, const double* d) noexcept {
+int orient2d_exact(const double* a, const double* b, const double* c) noexcept {
+  const FilterValue v = orient2d_value(a, b, c);
+  return v.decided() ? v.sign() : orient2d_slow(a, b, c, v.det, v.bound);
+}
+
+int orient3d_slow(const double* a, const double* b, const double* c, const double* d, double det,
+                 double bound) noexcept {
   const double* const in[4] = {a, b, c, d};
+  if (certified_zero<4, 3>(in, 3, det, bound)) return 0;
   double p[12];
   int lsb = 0;
   switch (gate<4, 3>(in, window_for_degree(3), p, &lsb)) {
@@ -280,8 +289,15 @@ int orient3d_exact(const double* a, const double* b, const double* c, const doub
   return orient3d_in_window(p, p + 3, p + 6, p + 9, lsb);
 }
 
-int incircle_exact(const double* a, const double* b, const double* c, const double* d) noexcept {
+int orient3d_exact(const double* a, const double* b, const double* c, const double* d) noexcept {
+  const FilterValue v = orient3d_value(a, b, c, d);
+  return v.decided() ? v.sign() : orient3d_slow(a, b, c, d, v.det, v.bound);
+}
+
+int incircle_slow(const double* a, const double* b, const double* c, const double* d, double det,
+                 double bound) noexcept {
   const double* const in[4] = {a, b, c, d};
+  if (certified_zero<4, 2>(in, 4, det, bound)) return 0;
   double p[8];
   int lsb = 0;
   switch (gate<4, 2>(in, window_for_degree(4), p, &lsb)) {
@@ -293,9 +309,15 @@ int incircle_exact(const double* a, const double* b, const double* c, const doub
   return incircle_in_window(p, p + 2, p + 4, p + 6, lsb);
 }
 
-int insphere_exact(const double* a, const double* b, const double* c, const double* d,
-                   const double* e) noexcept {
+int incircle_exact(const double* a, const double* b, const double* c, const double* d) noexcept {
+  const FilterValue v = incircle_value(a, b, c, d);
+  return v.decided() ? v.sign() : incircle_slow(a, b, c, d, v.det, v.bound);
+}
+
+int insphere_slow(const double* a, const double* b, const double* c, const double* d, const double* e, double det,
+                 double bound) noexcept {
   const double* const in[5] = {a, b, c, d, e};
+  if (certified_zero<5, 3>(in, 5, det, bound)) return 0;
   double p[15];
   int lsb = 0;
   switch (gate<5, 3>(in, window_for_degree(5), p, &lsb)) {
@@ -305,6 +327,12 @@ int insphere_exact(const double* a, const double* b, const double* c, const doub
     case Range::in_window: break;
   }
   return insphere_in_window(p, p + 3, p + 6, p + 9, p + 12, lsb);
+}
+
+int insphere_exact(const double* a, const double* b, const double* c, const double* d,
+                   const double* e) noexcept {
+  const FilterValue v = insphere_value(a, b, c, d, e);
+  return v.decided() ? v.sign() : insphere_slow(a, b, c, d, e, v.det, v.bound);
 }
 
 }  // namespace gq::detail

@@ -56,6 +56,36 @@ inline void widen(ExponentSpan& s, double x) noexcept {
   if (high > s.top) s.top = high;
 }
 
+// 2^e for -1022 <= e <= 1023, from its bits.
+inline double power_of_two(int e) noexcept {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52);
+}
+
+// The filter-level zero certificate, for exact degeneracies of input with few significant bits
+// (integer grids, lattices): the filter's value det has |det - D| <= bound for the exact determinant
+// D, a polynomial of degree k with integer coefficients in the coordinates. With s = |det| + bound
+// and T = 2^t the smallest power of two with T^k > 2 s: if every coordinate is a multiple of T, D is
+// a multiple of T^k > 2 s >= |D|, so D = 0. "x is a multiple of T" is tested as (x + C) - C == x with
+// C = 1.5 * 2^(52 + t), which rounds x to the multiples of T, for |x| < 2^(51 + t); larger
+// coordinates simply fail the test. False means "no certificate", never "nonzero".
+template <std::size_t N, std::size_t Dim>
+bool certified_zero(const double* const (&in)[N], int k, double det, double bound) noexcept {
+  const double s = std::fabs(det) + bound;
+  if (!(s < 0x1p900 && s >= 0x1p-1000)) return false;  // NaN, Inf, or out of the useful range
+  const int es = static_cast<int>(std::bit_cast<std::uint64_t>(s) >> 52) - 1023;  // s < 2^(es+1)
+  // k t >= es + 2, so T^k >= 2^(es + 2) > 2 s.
+  const int num = es + 2;
+  const int t = num >= 0 ? (num + k - 1) / k : -((-num) / k);
+  const double c = 1.5 * power_of_two(52 + t), limit = power_of_two(51 + t);
+  bool ok = true;
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = 0; j < Dim; ++j) {
+      const double x = in[i][j];
+      ok &= (std::fabs(x) < limit) & (((x + c) - c) == x);
+    }
+  return ok;
+}
+
 // Window for a predicate of degree k: lsb >= lo and top <= hi after scaling.
 struct Window {
   int lo, hi;
@@ -80,8 +110,14 @@ Range gate(const double* const (&in)[N], Window w, double* out, int* lsb) noexce
   } else if (s.top > w.hi) {
     shift = w.hi - s.top;
   }
+  // Multiplying by a power of two is exact here (every result is a normal number inside the
+  // window) and, unlike ldexp, stays fast on subnormal input. |shift| can exceed the exponent range
+  // of one double (up to 1074 + 450), so the factor is applied in two steps whose intermediate
+  // results stay normal or exact.
+  const int first = shift > 900 ? 900 : (shift < -900 ? -900 : shift);
+  const double f1 = power_of_two(first), f2 = power_of_two(shift - first);
   for (std::size_t i = 0; i < N; ++i)
-    for (std::size_t j = 0; j < Dim; ++j) out[i * Dim + j] = shift == 0 ? in[i][j] : std::ldexp(in[i][j], shift);
+    for (std::size_t j = 0; j < Dim; ++j) out[i * Dim + j] = (in[i][j] * f1) * f2;
   *lsb = s.lsb + shift;
   return Range::in_window;
 }

@@ -39,8 +39,8 @@ namespace gq {
 
 namespace detail {
 
-// Out-of-line exact evaluation, used when the filter cannot decide. Same contract as the public
-// functions.
+// Out-of-line exact evaluation (every stage after the filter, on any input). Same contract as the
+// public functions.
 int orient2d_exact(const double* a, const double* b, const double* c) noexcept;
 int orient3d_exact(const double* a, const double* b, const double* c, const double* d) noexcept;
 int incircle_exact(const double* a, const double* b, const double* c, const double* d) noexcept;
@@ -64,16 +64,28 @@ inline constexpr double insphere_rel = (16.0 + 232.0 * filter_eps) * filter_eps;
 inline constexpr double orient2d_abs = 0x1p-1022;
 inline constexpr double underflow_unit = 0x1p-1000;
 
-// The sign of det when |det| exceeds bound; 0 when the filter cannot decide. NaN compares false.
-inline int filter_sign(double det, double bound) noexcept {
-  return static_cast<int>(det > bound) - static_cast<int>(-det > bound);
-}
+// A filter's determinant and its error bound: the sign of det is certain when |det| > bound (NaN
+// compares false, so NaN or Inf input is never decided here).
+struct FilterValue {
+  double det, bound;
+  bool decided() const noexcept { return std::fabs(det) > bound; }
+  int sign() const noexcept { return decided() ? (det > 0.0 ? 1 : -1) : 0; }
+};
+
+// The stages after an undecided filter, given the filter's value (out of line, adaptive.cpp).
+int orient2d_slow(const double* a, const double* b, const double* c, double det, double bound) noexcept;
+int orient3d_slow(const double* a, const double* b, const double* c, const double* d, double det,
+                  double bound) noexcept;
+int incircle_slow(const double* a, const double* b, const double* c, const double* d, double det,
+                  double bound) noexcept;
+int insphere_slow(const double* a, const double* b, const double* c, const double* d, const double* e,
+                  double det, double bound) noexcept;
 
 }  // namespace detail
 
-/// The filter stage of orient2d: +1 or -1 when floating-point evaluation with a proven error bound
-/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as orient2d.
-inline int orient2d_filter(const double* a, const double* b, const double* c) noexcept {
+namespace detail {
+// The filter of orient2d: its determinant and error bound.
+inline FilterValue orient2d_value(const double* a, const double* b, const double* c) noexcept {
   const double acx = a[0] - c[0], bcx = b[0] - c[0];
   const double acy = a[1] - c[1], bcy = b[1] - c[1];
   double left = acx * bcy;
@@ -82,19 +94,26 @@ inline int orient2d_filter(const double* a, const double* b, const double* c) no
   GQ_FP_BARRIER(right);
   const double det = left - right;
   const double bound = detail::orient2d_rel * (std::fabs(left) + std::fabs(right)) + detail::orient2d_abs;
-  return detail::filter_sign(det, bound);
+  return {det, bound};
+}
+}  // namespace detail
+
+/// The filter stage of orient2d: +1 or -1 when floating-point evaluation with a proven error bound
+/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as orient2d.
+inline int orient2d_filter(const double* a, const double* b, const double* c) noexcept {
+  return detail::orient2d_value(a, b, c).sign();
 }
 
 /// Orientation of three points in the plane: +1 if a, b, c are counterclockwise, -1 if clockwise,
 /// 0 if collinear (exactly). Pre: a, b, c point to 2 doubles each. Returns 0 if any is NaN or Inf.
 inline int orient2d(const double* a, const double* b, const double* c) noexcept {
-  const int s = orient2d_filter(a, b, c);
-  return s != 0 ? s : detail::orient2d_exact(a, b, c);
+  const detail::FilterValue v = detail::orient2d_value(a, b, c);
+  return v.decided() ? v.sign() : detail::orient2d_slow(a, b, c, v.det, v.bound);
 }
 
-/// The filter stage of orient3d: +1 or -1 when floating-point evaluation with a proven error bound
-/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as orient3d.
-inline int orient3d_filter(const double* a, const double* b, const double* c, const double* d) noexcept {
+namespace detail {
+// The filter of orient3d: its determinant and error bound.
+inline FilterValue orient3d_value(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
   const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
   const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
@@ -122,20 +141,27 @@ inline int orient3d_filter(const double* a, const double* b, const double* c, co
   GQ_FP_BARRIER(pc);
   GQ_FP_BARRIER(pz);
   const double bound = detail::orient3d_rel * (pa + pb + pc) + pz;
-  return detail::filter_sign(det, bound);
+  return {det, bound};
+}
+}  // namespace detail
+
+/// The filter stage of orient3d: +1 or -1 when floating-point evaluation with a proven error bound
+/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as orient3d.
+inline int orient3d_filter(const double* a, const double* b, const double* c, const double* d) noexcept {
+  return detail::orient3d_value(a, b, c, d).sign();
 }
 
 /// Orientation of four points in space: +1 if d lies below the plane of a, b, c (the side from which
 /// a, b, c appear clockwise), -1 above, 0 if coplanar (exactly). The sign of det[a-d; b-d; c-d].
 /// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
 inline int orient3d(const double* a, const double* b, const double* c, const double* d) noexcept {
-  const int s = orient3d_filter(a, b, c, d);
-  return s != 0 ? s : detail::orient3d_exact(a, b, c, d);
+  const detail::FilterValue v = detail::orient3d_value(a, b, c, d);
+  return v.decided() ? v.sign() : detail::orient3d_slow(a, b, c, d, v.det, v.bound);
 }
 
-/// The filter stage of incircle: +1 or -1 when floating-point evaluation with a proven error bound
-/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as incircle.
-inline int incircle_filter(const double* a, const double* b, const double* c, const double* d) noexcept {
+namespace detail {
+// The filter of incircle: its determinant and error bound.
+inline FilterValue incircle_value(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
   const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
   double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
@@ -170,7 +196,14 @@ inline int incircle_filter(const double* a, const double* b, const double* c, co
   GQ_FP_BARRIER(pl);
   const double det = ta + tb + tc;
   const double bound = detail::incircle_rel * (pa + pb + pc) + pl;
-  return detail::filter_sign(det, bound);
+  return {det, bound};
+}
+}  // namespace detail
+
+/// The filter stage of incircle: +1 or -1 when floating-point evaluation with a proven error bound
+/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as incircle.
+inline int incircle_filter(const double* a, const double* b, const double* c, const double* d) noexcept {
+  return detail::incircle_value(a, b, c, d).sign();
 }
 
 /// In-circle test: for counterclockwise a, b, c, +1 if d lies inside their circumcircle, -1 outside,
@@ -178,13 +211,13 @@ inline int incircle_filter(const double* a, const double* b, const double* c, co
 /// is the side of the line (orientation of a, b, d times ...) as the determinant gives it.
 /// Pre: each argument points to 2 doubles. Returns 0 if any is NaN or Inf.
 inline int incircle(const double* a, const double* b, const double* c, const double* d) noexcept {
-  const int s = incircle_filter(a, b, c, d);
-  return s != 0 ? s : detail::incircle_exact(a, b, c, d);
+  const detail::FilterValue v = detail::incircle_value(a, b, c, d);
+  return v.decided() ? v.sign() : detail::incircle_slow(a, b, c, d, v.det, v.bound);
 }
 
-/// The filter stage of insphere: +1 or -1 when floating-point evaluation with a proven error bound
-/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as insphere.
-inline int insphere_filter(const double* a, const double* b, const double* c, const double* d,
+namespace detail {
+// The filter of insphere: its determinant and error bound.
+inline FilterValue insphere_value(const double* a, const double* b, const double* c, const double* d,
                            const double* e) noexcept {
   const double aex = a[0] - e[0], bex = b[0] - e[0], cex = c[0] - e[0], dex = d[0] - e[0];
   const double aey = a[1] - e[1], bey = b[1] - e[1], cey = c[1] - e[1], dey = d[1] - e[1];
@@ -274,7 +307,15 @@ inline int insphere_filter(const double* a, const double* b, const double* c, co
   GQ_FP_BARRIER(perm);
   GQ_FP_BARRIER(pu);
   const double bound = detail::insphere_rel * perm + pu;
-  return detail::filter_sign(det, bound);
+  return {det, bound};
+}
+}  // namespace detail
+
+/// The filter stage of insphere: +1 or -1 when floating-point evaluation with a proven error bound
+/// settles the sign, 0 when it cannot (it never certifies a zero). Same arguments as insphere.
+inline int insphere_filter(const double* a, const double* b, const double* c, const double* d,
+                           const double* e) noexcept {
+  return detail::insphere_value(a, b, c, d, e).sign();
 }
 
 /// In-sphere test: for a, b, c, d with orient3d(a,b,c,d) > 0, +1 if e lies inside their
@@ -282,8 +323,8 @@ inline int insphere_filter(const double* a, const double* b, const double* c, co
 /// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
 inline int insphere(const double* a, const double* b, const double* c, const double* d,
                     const double* e) noexcept {
-  const int s = insphere_filter(a, b, c, d, e);
-  return s != 0 ? s : detail::insphere_exact(a, b, c, d, e);
+  const detail::FilterValue v = detail::insphere_value(a, b, c, d, e);
+  return v.decided() ? v.sign() : detail::insphere_slow(a, b, c, d, e, v.det, v.bound);
 }
 
 }  // namespace gq

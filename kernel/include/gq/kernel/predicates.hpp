@@ -1,6 +1,7 @@
 // The exact predicates the mesher asks, on the kernel's double types. Every answer is exact for all
-// finite input (NaN or Inf coordinates give unspecified but non-crashing answers: reject them at your
-// input). Each predicate is a filtered predicate (filtered.hpp) with its own StageCounters.
+// finite input. NaN or Inf coordinates never crash or hang; the signs are then zero (orientation,
+// incircle, dot_sign, compare_squared_distance) and the derived tests answer accordingly: reject such
+// coordinates at your input. Each predicate is a filtered predicate (filtered.hpp) with its own StageCounters.
 #pragma once
 
 #include <gq/kernel/error.hpp>
