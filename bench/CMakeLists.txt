@@ -42,3 +42,8 @@ if(GQ_BUILD_TESTS)
   add_test(NAME bench.predicates.agreement COMMAND gq_bench_predicates --n 1024 --reps 1 --budget 0)
   set_tests_properties(bench.predicates.agreement PROPERTIES LABELS "bench" TIMEOUT 300)
 endif()
+
+# The kernel's filtered wrapper against the bare predicate, and its stage counters.
+add_executable(gq_bench_kernel kernel_bench.cpp cases.cpp)
+gq_target_options(gq_bench_kernel)
+target_link_libraries(gq_bench_kernel PRIVATE gq::kernel)
