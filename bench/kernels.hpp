@@ -14,6 +14,21 @@
 
 namespace gqbench {
 
+// The loop every run_* / signs_* function runs: call(case) on each case of the flat array.
+template <class F>
+std::int64_t run_loop(Pred p, const double* d, std::size_t n, F&& call) {
+  const std::size_t st = stride_of(p);
+  std::int64_t sum = 0;
+  for (std::size_t i = 0; i < n; ++i) sum += call(d + i * st);
+  return sum;
+}
+
+template <class F>
+void run_signs(Pred p, const double* d, std::size_t n, std::int8_t* out, F&& call) {
+  const std::size_t st = stride_of(p);
+  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::int8_t>(call(d + i * st));
+}
+
 // gqmesh: the public inline predicates (filter + out-of-line exact stages).
 std::int64_t run_gq(Pred p, const double* d, std::size_t n);
 void signs_gq(Pred p, const double* d, std::size_t n, std::int8_t* out);

@@ -46,19 +46,6 @@ inline int insphere(const double* a, const double* b, const double* c, const dou
   return sign((dlift * abc - clift * dab) + (blift * cda - alift * bcd));
 }
 
-template <class F>
-std::int64_t run_loop(Pred p, const double* d, std::size_t n, F&& call) {
-  const std::size_t st = stride_of(p);
-  std::int64_t sum = 0;
-  for (std::size_t i = 0; i < n; ++i) sum += call(d + i * st);
-  return sum;
-}
-
-template <class F>
-void run_signs(Pred p, const double* d, std::size_t n, std::int8_t* out, F&& call) {
-  const std::size_t st = stride_of(p);
-  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::int8_t>(call(d + i * st));
-}
 
 }  // namespace
 

@@ -101,7 +101,7 @@ BOOST_AUTO_TEST_CASE(bound_contains_exact_center_on_random_triangles) {
   Rng rng(101);
   CenterCheck check("circumcenter, uniform random triangles");
   for (int i = 0; i < 20000; ++i) {
-    const Triangle2 t{rng.point(), rng.point(), rng.point()};
+    const Triangle2 t{random_point(rng), random_point(rng), random_point(rng)};
     if (!degenerate(t)) check(t);
   }
   check.report();
@@ -186,7 +186,7 @@ BOOST_AUTO_TEST_CASE(bound_contains_exact_radius_on_random_and_skinny_triangles)
   Rng rng(201);
   RadiusCheck random("circumradius, uniform random triangles"), skinny("circumradius, skinny / nearly collinear");
   for (int i = 0; i < 10000; ++i) {
-    const Triangle2 t{rng.point(), rng.point(), rng.point()};
+    const Triangle2 t{random_point(rng), random_point(rng), random_point(rng)};
     if (!degenerate(t)) random(t);
     skinny(skinny_triangle(rng));
   }
@@ -236,12 +236,12 @@ bool degenerate(const Triangle3& t) {
 
 Triangle3 skinny_triangle3(Rng& rng) {
   for (;;) {
-    const Point3 a = rng.point3(), b = rng.point3();
+    const Point3 a = random_point3(rng), b = random_point3(rng);
     const double f = 3.0 * rng.unit() - 1.0;
     Point3 c{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.z + f * (b.z - a.z)};
     if (rng.small(0, 1)) {
       const double off = std::pow(10.0, -rng.small(2, 14));
-      const Point3 d = rng.point3();
+      const Point3 d = random_point3(rng);
       c = {c.x + off * d.x, c.y + off * d.y, c.z + off * d.z};
     } else {
       double* coordinate[3] = {&c.x, &c.y, &c.z};
@@ -292,7 +292,7 @@ BOOST_AUTO_TEST_CASE(bound_contains_exact_center_and_radius_on_random_and_skinny
   Center3Check random("3D, uniform random triangles"), skinny("3D, skinny / nearly collinear");
   const std::uint64_t exact_before = decided("circumcenter (3D)", 1);
   for (int i = 0; i < 5000; ++i) {
-    const Triangle3 t{rng.point3(), rng.point3(), rng.point3()};
+    const Triangle3 t{random_point3(rng), random_point3(rng), random_point3(rng)};
     if (!degenerate(t)) random(t);
     skinny(skinny_triangle3(rng));
   }
@@ -307,7 +307,7 @@ BOOST_AUTO_TEST_CASE(bound_contains_exact_center_at_extreme_scales_and_far_from_
     Center3Check check("3D, scaled by 2^" + std::to_string(s));
     for (int i = 0; i < 2000; ++i) {
       // Coordinates are multiples of 2^-53 in [-1, 1), so these scalings are exact.
-      const Triangle3 t = scaled(Triangle3{rng.point3(), rng.point3(), rng.point3()}, s);
+      const Triangle3 t = scaled(Triangle3{random_point3(rng), random_point3(rng), random_point3(rng)}, s);
       if (!degenerate(t)) check(t);
     }
     check.report();
@@ -316,7 +316,7 @@ BOOST_AUTO_TEST_CASE(bound_contains_exact_center_at_extreme_scales_and_far_from_
   for (int i = 0; i < 3000; ++i) {
     const Point3 o{0x1p40 * (1.0 + rng.unit()), 0x1p40 * (1.0 + rng.unit()), 0x1p40 * (1.0 + rng.unit())};
     const auto near = [&] {
-      const Point3 d = rng.point3();
+      const Point3 d = random_point3(rng);
       return Point3{o.x + d.x, o.y + d.y, o.z + d.z};
     };
     const Triangle3 t{near(), near(), near()};

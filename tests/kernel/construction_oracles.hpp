@@ -19,6 +19,7 @@
 #include <gq/kernel/filtered.hpp>
 
 #include <exact_oracle.hpp>
+#include <test_rng.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -34,22 +35,9 @@ namespace gq::test {
 // ---------------------------------------------------------------------------------------------
 // Random input. The engine's output is fixed by the standard; the conversions are written out.
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  // Uniform in [0, 1), a multiple of 2^-53.
-  double unit() { return static_cast<double>(engine_() >> 11) * 0x1p-53; }
-  // Uniform in [-1, 1), exactly.
-  double symmetric() { return 2.0 * unit() - 1.0; }
-  int small(int lo, int hi) {
-    return lo + static_cast<int>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  Point2 point() { return {symmetric(), symmetric()}; }
-  Point3 point3() { return {symmetric(), symmetric(), symmetric()}; }
-
- private:
-  std::mt19937_64 engine_;
-};
+// Random points in [-1, 1)^2 and [-1, 1)^3.
+inline Point2 random_point(Rng& rng) { return {rng.symmetric(), rng.symmetric()}; }
+inline Point3 random_point3(Rng& rng) { return {rng.symmetric(), rng.symmetric(), rng.symmetric()}; }
 
 // x moved by |ulps| units in the last place, towards +inf for ulps > 0.
 inline double nudge(double x, int ulps) {
@@ -81,7 +69,7 @@ inline double smallest_angle_degrees(const Triangle2& t) {
 // Random triangles with smallest angle at least min_degrees, in [-1, 1)^2.
 inline Triangle2 well_shaped_triangle(Rng& rng, double min_degrees = 10.0) {
   for (;;) {
-    const Triangle2 t{rng.point(), rng.point(), rng.point()};
+    const Triangle2 t{random_point(rng), random_point(rng), random_point(rng)};
     if (!degenerate(t) && smallest_angle_degrees(t) >= min_degrees) return t;
   }
 }
@@ -91,7 +79,7 @@ inline Triangle2 well_shaped_triangle(Rng& rng, double min_degrees = 10.0) {
 // (a needle). Never exactly degenerate.
 inline Triangle2 skinny_triangle(Rng& rng) {
   for (;;) {
-    const Point2 a = rng.point(), b = rng.point();
+    const Point2 a = random_point(rng), b = random_point(rng);
     const double f = 3.0 * rng.unit() - 1.0;
     Point2 c{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
     Triangle2 t;

@@ -19,6 +19,7 @@
 
 #include "exact_oracle.hpp"
 #include "kernel_oracle.hpp"
+#include "test_rng.hpp"
 
 namespace {
 
@@ -26,20 +27,15 @@ using gq::Point2;
 using gq::Segment2;
 using gq::Sign;
 
-class Rng {
+// The shared Rng, plus a nudge of -3..3 ulps.
+class Rng : public gq::test::Rng {
  public:
-  explicit Rng(std::uint64_t seed) : e_(seed) {}
-  double unit() { return static_cast<double>(e_() >> 11) * 0x1p-53; }
-  double symmetric() { return 2.0 * unit() - 1.0; }
-  int small(int lo, int hi) { return lo + static_cast<int>(e_() % static_cast<std::uint64_t>(hi - lo + 1)); }
+  using gq::test::Rng::Rng;
   double nudge(double x) {
     const int k = small(-3, 3);
     for (int i = 0; i < std::abs(k); ++i) x = std::nextafter(x, k > 0 ? 1e308 : -1e308);
     return x;
   }
-
- private:
-  std::mt19937_64 e_;
 };
 
 mpq_class q(double x) { return mpq_class(x); }

@@ -110,7 +110,7 @@ BOOST_AUTO_TEST_CASE(bound_contains_exact_point_on_random_triangles) {
   for (const double degrees : bounds_in_degrees) {
     OffCenterCheck check("off_center(" + std::to_string(degrees) + "), uniform random triangles");
     for (int i = 0; i < 1500; ++i) {
-      const Triangle2 t{rng.point(), rng.point(), rng.point()};
+      const Triangle2 t{random_point(rng), random_point(rng), random_point(rng)};
       if (!degenerate(t)) check(t, degrees);
     }
     check.report();
@@ -133,7 +133,7 @@ BOOST_AUTO_TEST_CASE(bound_contains_exact_point_at_extreme_scales_and_far_from_o
   for (const int s : {-500, -1000, 500, 1000, 1023}) {
     OffCenterCheck check("off_center, scaled by 2^" + std::to_string(s));
     for (int i = 0; i < 2000; ++i) {
-      Triangle2 t = i % 2 ? Triangle2{rng.point(), rng.point(), rng.point()} : skinny_triangle(rng);
+      Triangle2 t = i % 2 ? Triangle2{random_point(rng), random_point(rng), random_point(rng)} : skinny_triangle(rng);
       if (!degenerate(t) && scale_exactly(t, s)) check(t, pick_bound(rng));
     }
     check.report();
@@ -156,7 +156,7 @@ BOOST_AUTO_TEST_CASE(returned_point_sees_the_shortest_edge_under_at_least_theta)
   Rng rng(404);
   long off = 0, circ = 0;
   for (int i = 0; i < 6000; ++i) {
-    const Triangle2 t = i % 2 ? skinny_triangle(rng) : Triangle2{rng.point(), rng.point(), rng.point()};
+    const Triangle2 t = i % 2 ? skinny_triangle(rng) : Triangle2{random_point(rng), random_point(rng), random_point(rng)};
     if (degenerate(t)) continue;
     const double degrees = pick_bound(rng);
     const AngleBound bound(degrees);

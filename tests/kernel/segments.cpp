@@ -80,7 +80,7 @@ BOOST_AUTO_TEST_CASE(crossings_are_exact_on_random_and_nearly_parallel_segments)
   Tightness random("intersection, random segments"), parallel("intersection, nearly parallel");
   long crossings = 0;
   for (int i = 0; i < 20000; ++i) {
-    const Segment2 s{rng.point(), rng.point()}, t{rng.point(), rng.point()};
+    const Segment2 s{random_point(rng), random_point(rng)}, t{random_point(rng), random_point(rng)};
     if (check_pair(s, t, random) == SegmentRelation::proper_crossing) ++crossings;
     if (check_pair(s, nearly_parallel(s, rng), parallel) == SegmentRelation::proper_crossing) ++crossings;
   }
@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(crossings_are_exact_at_extreme_scales_and_far_from_origin) 
     Tightness tight("intersection, scaled by 2^" + std::to_string(e));
     long crossings = 0;
     for (int i = 0; i < 3000; ++i) {
-      Segment2 s{rng.point(), rng.point()}, t = i % 2 ? Segment2{rng.point(), rng.point()} : nearly_parallel(s, rng);
+      Segment2 s{random_point(rng), random_point(rng)}, t = i % 2 ? Segment2{random_point(rng), random_point(rng)} : nearly_parallel(s, rng);
       if (scale_exactly(s, e) && scale_exactly(t, e) && check_pair(s, t, tight) == SegmentRelation::proper_crossing)
         ++crossings;
     }
@@ -114,7 +114,7 @@ BOOST_AUTO_TEST_CASE(crossings_are_exact_at_extreme_scales_and_far_from_origin) 
   for (int i = 0; i < 5000; ++i) {
     const Point2 o{0x1p40 * (1.0 + rng.unit()), 0x1p40 * (1.0 + rng.unit())};
     const auto near = [&] {
-      const Point2 d = rng.point();
+      const Point2 d = random_point(rng);
       return Point2{o.x + d.x, o.y + d.y};
     };
     check_pair({near(), near()}, {near(), near()}, far);
@@ -186,7 +186,7 @@ BOOST_AUTO_TEST_CASE(split_points_are_exact_rounded_at_every_scale) {
   for (const int e : {0, -500, -1000, -1074, 500, 1000, 1023}) {
     Tightness tight("split_point, scaled by 2^" + std::to_string(e));
     for (int i = 0; i < 3000; ++i) {
-      Segment2 s{rng.point(), rng.point()};
+      Segment2 s{random_point(rng), random_point(rng)};
       if (e == -1074) s = {{rng.small(-999, 999) * tiny, rng.small(-999, 999) * tiny}, {rng.small(-999, 999) * tiny, 0.0}};
       else if (!scale_exactly(s, e)) continue;
       int num, den;
@@ -233,7 +233,7 @@ BOOST_AUTO_TEST_CASE(halves_of_representable_segments_lie_exactly_on_the_segment
   // A generic segment: when the rounded half happens to be exact, it too lies on the segment.
   long exact = 0;
   for (int i = 0; i < 5000; ++i) {
-    const Segment2 s{rng.point(), rng.point()};
+    const Segment2 s{random_point(rng), random_point(rng)};
     const Approx2 r = split_point(s, 1, 2);
     if (r.error != 0.0) continue;
     ++exact;
@@ -296,7 +296,7 @@ int oracle_shell_exponent(const Segment2& s) {
 
 Segment2 random_segment(Rng& rng, int category) {
   for (;;) {
-    Segment2 s{rng.point(), rng.point()};
+    Segment2 s{random_point(rng), random_point(rng)};
     switch (category) {
       case 0: break;
       case 1: if (!scale_exactly(s, rng.small(-1000, 1000))) continue; break;
