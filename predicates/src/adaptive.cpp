@@ -56,6 +56,58 @@ inline int dd_decide(DD det, double bound, double quantum) noexcept {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The integer stage's determinants (range.hpp, integer_differences): exact in 128-bit integers for
+// differences below 2^B, B = 62, 41, 30, 24 (each bound keeps every intermediate below 2^127).
+
+#if defined(__SIZEOF_INT128__)
+#define GQ_HAVE_INT128 1
+__extension__ typedef __int128 i128;  // __extension__: a GNU type, outside ISO C++ (-Wpedantic)
+
+inline int sign128(i128 v) noexcept { return (v > 0) - (v < 0); }
+inline i128 mul(std::int64_t a, std::int64_t b) noexcept { return static_cast<i128>(a) * b; }
+
+int orient2d_integer(const std::int64_t (&d)[2][2]) noexcept {
+  return sign128(mul(d[0][0], d[1][1]) - mul(d[0][1], d[1][0]));
+}
+
+int orient3d_integer(const std::int64_t (&d)[3][3]) noexcept {
+  // adz (bdx cdy - cdx bdy) + bdz (cdx ady - adx cdy) + cdz (adx bdy - bdx ady); minors < 2^83.
+  const i128 bc = mul(d[1][0], d[2][1]) - mul(d[2][0], d[1][1]);
+  const i128 ca = mul(d[2][0], d[0][1]) - mul(d[0][0], d[2][1]);
+  const i128 ab = mul(d[0][0], d[1][1]) - mul(d[1][0], d[0][1]);
+  return sign128(bc * d[0][2] + ca * d[1][2] + ab * d[2][2]);
+}
+
+int incircle_integer(const std::int64_t (&d)[3][2]) noexcept {
+  // lifts and minors < 2^61, products < 2^122.
+  const i128 bc = mul(d[1][0], d[2][1]) - mul(d[2][0], d[1][1]);
+  const i128 ca = mul(d[2][0], d[0][1]) - mul(d[0][0], d[2][1]);
+  const i128 ab = mul(d[0][0], d[1][1]) - mul(d[1][0], d[0][1]);
+  const i128 la = mul(d[0][0], d[0][0]) + mul(d[0][1], d[0][1]);
+  const i128 lb = mul(d[1][0], d[1][0]) + mul(d[1][1], d[1][1]);
+  const i128 lc = mul(d[2][0], d[2][0]) + mul(d[2][1], d[2][1]);
+  return sign128(la * bc + lb * ca + lc * ab);
+}
+
+int insphere_integer(const std::int64_t (&d)[4][3]) noexcept {
+  // 2x2 minors < 2^49, 3x3 minors < 2^75, lifts < 2^50, products < 2^125, their sum < 2^127.
+  const std::int64_t(&a)[3] = d[0];
+  const std::int64_t(&b)[3] = d[1];
+  const std::int64_t(&c)[3] = d[2];
+  const std::int64_t(&e)[3] = d[3];
+  const i128 ab = mul(a[0], b[1]) - mul(b[0], a[1]), bc = mul(b[0], c[1]) - mul(c[0], b[1]);
+  const i128 cd = mul(c[0], e[1]) - mul(e[0], c[1]), da = mul(e[0], a[1]) - mul(a[0], e[1]);
+  const i128 ac = mul(a[0], c[1]) - mul(c[0], a[1]), bd = mul(b[0], e[1]) - mul(e[0], b[1]);
+  const i128 abc = (bc * a[2] - ac * b[2]) + ab * c[2];
+  const i128 bcd = (cd * b[2] - bd * c[2]) + bc * e[2];
+  const i128 cda = (da * c[2] + ac * e[2]) + cd * a[2];
+  const i128 dab = (ab * e[2] + bd * a[2]) + da * b[2];
+  auto lift = [](const std::int64_t(&p)[3]) { return mul(p[0], p[0]) + mul(p[1], p[1]) + mul(p[2], p[2]); };
+  return sign128((lift(e) * abc - lift(c) * dab) + (lift(b) * cda - lift(a) * bcd));
+}
+#endif  // __SIZEOF_INT128__
+
+// ---------------------------------------------------------------------------------------------
 // orient2d
 
 int orient2d_in_window(const double* a, const double* b, const double* c, int lsb) noexcept {
@@ -258,6 +310,12 @@ int orient2d_slow(const double* a, const double* b, const double* c, double det,
                  double bound) noexcept {
   const double* const in[3] = {a, b, c};
   if (certified_zero<3, 2>(in, 2, det, bound)) return 0;
+#if GQ_HAVE_INT128
+  {
+    std::int64_t q[2][2];
+    if (integer_differences<3, 2, 62>(in, q)) return orient2d_integer(q);
+  }
+#endif
   double p[6];
   int lsb = 0;
   switch (gate<3, 2>(in, window_for_degree(2), p, &lsb)) {
@@ -278,6 +336,12 @@ int orient3d_slow(const double* a, const double* b, const double* c, const doubl
                  double bound) noexcept {
   const double* const in[4] = {a, b, c, d};
   if (certified_zero<4, 3>(in, 3, det, bound)) return 0;
+#if GQ_HAVE_INT128
+  {
+    std::int64_t q[3][3];
+    if (integer_differences<4, 3, 41>(in, q)) return orient3d_integer(q);
+  }
+#endif
   double p[12];
   int lsb = 0;
   switch (gate<4, 3>(in, window_for_degree(3), p, &lsb)) {
@@ -298,6 +362,12 @@ int incircle_slow(const double* a, const double* b, const double* c, const doubl
                  double bound) noexcept {
   const double* const in[4] = {a, b, c, d};
   if (certified_zero<4, 2>(in, 4, det, bound)) return 0;
+#if GQ_HAVE_INT128
+  {
+    std::int64_t q[3][2];
+    if (integer_differences<4, 2, 30>(in, q)) return incircle_integer(q);
+  }
+#endif
   double p[8];
   int lsb = 0;
   switch (gate<4, 2>(in, window_for_degree(4), p, &lsb)) {
@@ -318,6 +388,12 @@ int insphere_slow(const double* a, const double* b, const double* c, const doubl
                  double bound) noexcept {
   const double* const in[5] = {a, b, c, d, e};
   if (certified_zero<5, 3>(in, 5, det, bound)) return 0;
+#if GQ_HAVE_INT128
+  {
+    std::int64_t q[4][3];
+    if (integer_differences<5, 3, 24>(in, q)) return insphere_integer(q);
+  }
+#endif
   double p[15];
   int lsb = 0;
   switch (gate<5, 3>(in, window_for_degree(5), p, &lsb)) {

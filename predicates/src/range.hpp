@@ -86,6 +86,43 @@ bool certified_zero(const double* const (&in)[N], int k, double det, double boun
   return ok;
 }
 
+// The integer stage, for exact degeneracies of input whose coordinate differences have few
+// significant bits even when the coordinates are large (a small lattice far from the origin). With
+// m the largest |difference| (to the last point) and T = 2^t the power of two with m < 2^B T: if
+// every difference was computed exactly (zero two_diff tail) and is an integer multiple of T, the
+// differences divided by T are integers below 2^B, and the determinant of them, evaluated exactly in
+// 128-bit integers (B is chosen per predicate so nothing overflows), has the sign of the real one
+// (it is the real one divided by T^k > 0). Writes the integers to out and returns true; false means
+// "not applicable", never a sign.
+template <std::size_t N, std::size_t Dim, int B>
+bool integer_differences(const double* const (&in)[N], std::int64_t (&out)[N - 1][Dim]) noexcept {
+  double d[N - 1][Dim];
+  double m = 0.0;
+  bool exact = true;
+  for (std::size_t i = 0; i + 1 < N; ++i)
+    for (std::size_t j = 0; j < Dim; ++j) {
+      const double a = in[i][j], b = in[N - 1][j];
+      const double x = a - b;
+      const double bv = a - x, av = x + bv;
+      exact &= ((a - av) + (bv - b)) == 0.0;
+      const double ax = std::fabs(x);
+      m = ax > m ? ax : m;
+      d[i][j] = x;
+    }
+  if (!exact || !(m > 0.0 && m < 0x1p1000)) return false;  // also rejects NaN and Inf
+  const int e = static_cast<int>(std::bit_cast<std::uint64_t>(m) >> 52) - 1023;  // m < 2^(e+1)
+  if (e < -1000) return false;                                                // subnormal range
+  const double inv_t = power_of_two(B - 1 - e);                                // 1 / T
+  for (std::size_t i = 0; i + 1 < N; ++i)
+    for (std::size_t j = 0; j < Dim; ++j) {
+      const double y = d[i][j] * inv_t;  // exact: a power of two, no overflow, |y| < 2^B
+      const auto n = static_cast<std::int64_t>(y);
+      if (static_cast<double>(n) != y || (n == 0 && d[i][j] != 0.0)) return false;
+      out[i][j] = n;
+    }
+  return true;
+}
+
 // Window for a predicate of degree k: lsb >= lo and top <= hi after scaling.
 struct Window {
   int lo, hi;

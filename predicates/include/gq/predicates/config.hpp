@@ -27,15 +27,9 @@ on 32-bit x86 compile with -msse2 -mfpmath=sse."
 static_assert(std::numeric_limits<double>::is_iec559, "gqmesh needs IEEE-754 binary64 doubles");
 static_assert(std::numeric_limits<double>::digits == 53, "gqmesh needs 53-bit doubles");
 
-// GQ_FP_BARRIER(v): forces v to be materialised as a rounded double at this point, so the compiler
-// cannot fuse the multiplication that produced it into a following addition (FMA contraction, which
-// GCC does by default with -march=native) in the includer's translation unit. It emits no
-// instruction. Where no barrier is known the bounds still hold: each fused operation commits at most
-// the rounding errors of the two operations it replaces.
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define GQ_FP_BARRIER(v) __asm__("" : "+x"(v))
-#elif defined(__GNUC__) && defined(__aarch64__)
-#define GQ_FP_BARRIER(v) __asm__("" : "+w"(v))
-#else
-#define GQ_FP_BARRIER(v) ((void)0)
-#endif
+// FMA contraction (GCC's default with -march=native) is allowed in the includer's translation unit:
+// the filters' error bounds count one rounding per operation, and a fused multiply-add commits one
+// rounding where the two operations it replaces commit two, so every bound still holds (and the
+// tests build a copy of themselves with -O3 -march=native -ffp-contract=fast to check it). An
+// earlier version forced each product to be rounded with an empty asm barrier; that cost up to a
+// quarter of insphere's filter time and bought nothing.
