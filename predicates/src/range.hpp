@@ -111,8 +111,9 @@ bool integer_differences(const double* const (&in)[N], std::int64_t (&out)[N - 1
     }
   if (!exact || !(m > 0.0 && m < 0x1p1000)) return false;  // also rejects NaN and Inf
   const int e = static_cast<int>(std::bit_cast<std::uint64_t>(m) >> 52) - 1023;  // m < 2^(e+1)
-  if (e < -1000) return false;                                                // subnormal range
-  const double inv_t = power_of_two(B - 1 - e);                                // 1 / T
+  // 1/T = 2^(B - 1 - e) must be a normal double: tiny differences are left to the later stages.
+  if (e < B - 1000) return false;
+  const double inv_t = power_of_two(B - 1 - e);
   for (std::size_t i = 0; i + 1 < N; ++i)
     for (std::size_t j = 0; j < Dim; ++j) {
       const double y = d[i][j] * inv_t;  // exact: a power of two, no overflow, |y| < 2^B
