@@ -75,15 +75,6 @@ class RadiusCheck {
   Tightness tight_;
 };
 
-// Multiplies t by 2^s if that is exact for every coordinate.
-bool scale_exactly(Triangle2& t, int s) {
-  const Triangle2 u = scaled(t, s);
-  const double in[6] = {t.a.x, t.a.y, t.b.x, t.b.y, t.c.x, t.c.y}, out[6] = {u.a.x, u.a.y, u.b.x, u.b.y, u.c.x, u.c.y};
-  for (int i = 0; i < 6; ++i)
-    if (!std::isfinite(out[i]) || std::ldexp(out[i], -s) != in[i]) return false;
-  t = u;
-  return true;
-}
 
 template <class Check>
 void run_scales(Check& check, Rng& rng, int s, long count) {

@@ -49,6 +49,16 @@ inline double nudge(double x, int ulps) {
 inline Point2 scaled(const Point2& p, int s) { return {std::ldexp(p.x, s), std::ldexp(p.y, s)}; }
 inline Point3 scaled(const Point3& p, int s) { return {std::ldexp(p.x, s), std::ldexp(p.y, s), std::ldexp(p.z, s)}; }
 inline Triangle2 scaled(const Triangle2& t, int s) { return {scaled(t.a, s), scaled(t.b, s), scaled(t.c, s)}; }
+
+// Multiplies t by 2^s if that is exact for every coordinate (returns false and leaves t otherwise).
+inline bool scale_exactly(Triangle2& t, int s) {
+  const Triangle2 u = scaled(t, s);
+  const double in[6] = {t.a.x, t.a.y, t.b.x, t.b.y, t.c.x, t.c.y}, out[6] = {u.a.x, u.a.y, u.b.x, u.b.y, u.c.x, u.c.y};
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(out[i]) || std::ldexp(out[i], -s) != in[i]) return false;
+  t = u;
+  return true;
+}
 inline Triangle3 scaled(const Triangle3& t, int s) { return {scaled(t.a, s), scaled(t.b, s), scaled(t.c, s)}; }
 inline Segment2 scaled(const Segment2& s, int e) { return {scaled(s.a, e), scaled(s.b, e)}; }
 

@@ -205,15 +205,8 @@ BOOST_AUTO_TEST_CASE(thirty_degrees_is_shortest_edge_below_circumradius) {
       t.b = {t.a.x + 1.0, t.a.y};
       t.c = {rng.nudge(t.a.x + r * 0.8660254037844386), rng.nudge(t.a.y + r * 0.5)};
     }
-    const mpq_class ax = q(t.a.x), ay = q(t.a.y), bx = q(t.b.x), by = q(t.b.y), cx = q(t.c.x), cy = q(t.c.y);
-    const mpq_class D = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx);
-    const mpq_class La = (bx - cx) * (bx - cx) + (by - cy) * (by - cy);
-    const mpq_class Lb = (ax - cx) * (ax - cx) + (ay - cy) * (ay - cy);
-    const mpq_class Lc = (ax - bx) * (ax - bx) + (ay - by) * (ay - by);
-    mpq_class shortest = La;
-    if (Lb < shortest) shortest = Lb;
-    if (Lc < shortest) shortest = Lc;
-    const bool expect = D == 0 || 4 * D * D * shortest < La * Lb * Lc;
+    const bool expect = gq::testing::oracle_below_30(gq::testing::qpoint(t.a.data()), gq::testing::qpoint(t.b.data()),
+                                                     gq::testing::qpoint(t.c.data()));
     (expect ? below : above)++;
     BOOST_REQUIRE_EQUAL(gq::smallest_angle_below(t, gq::AngleBound(30.0)), expect);
   }
@@ -232,16 +225,9 @@ BOOST_AUTO_TEST_CASE(other_bounds_never_call_a_bad_triangle_good) {
     for (int i = 0; i < 4000; ++i) {
       gq::Triangle2 t{pick(rng, 0), pick(rng, 0), pick(rng, 0)};
       if (gq::smallest_angle_below(t, bound)) continue;
-      const mpq_class ax = q(t.a.x), ay = q(t.a.y), bx = q(t.b.x), by = q(t.b.y), cx = q(t.c.x), cy = q(t.c.y);
-      const mpq_class D = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx);
-      const mpq_class La = (bx - cx) * (bx - cx) + (by - cy) * (by - cy);
-      const mpq_class Lb = (ax - cx) * (ax - cx) + (ay - cy) * (ay - cy);
-      const mpq_class Lc = (ax - bx) * (ax - bx) + (ay - by) * (ay - by);
-      mpq_class shortest = La;
-      if (Lb < shortest) shortest = Lb;
-      if (Lc < shortest) shortest = Lc;
-      // sin^2(min angle) = 4 D^2 shortest / (La Lb Lc) >= sin^2(theta) > s2_low
-      BOOST_REQUIRE(4 * D * D * shortest >= s2_low * La * Lb * Lc);
+      const gq::testing::SmallestAngleSine2 s2 = gq::testing::smallest_angle_sine2(
+          gq::testing::qpoint(t.a.data()), gq::testing::qpoint(t.b.data()), gq::testing::qpoint(t.c.data()));
+      BOOST_REQUIRE(s2.num >= s2_low * s2.den);  // sin^2(min angle) >= sin^2(theta) > s2_low
     }
   }
   BOOST_CHECK_THROW(gq::AngleBound(0.0), gq::Error);

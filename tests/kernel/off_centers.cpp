@@ -87,14 +87,6 @@ class OffCenterCheck {
   double worst_relative_ = 0.0;
 };
 
-bool scale_exactly(Triangle2& t, int s) {
-  const Triangle2 u = scaled(t, s);
-  const double in[6] = {t.a.x, t.a.y, t.b.x, t.b.y, t.c.x, t.c.y}, out[6] = {u.a.x, u.a.y, u.b.x, u.b.y, u.c.x, u.c.y};
-  for (int i = 0; i < 6; ++i)
-    if (!std::isfinite(out[i]) || std::ldexp(out[i], -s) != in[i]) return false;
-  t = u;
-  return true;
-}
 
 double pick_bound(Rng& rng) {
   constexpr int n = static_cast<int>(sizeof bounds_in_degrees / sizeof bounds_in_degrees[0]);

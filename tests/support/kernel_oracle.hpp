@@ -65,15 +65,25 @@ inline CommonPoints common_points(const QPoint& a, const QPoint& b, const QPoint
   return out;
 }
 
-/// "The smallest angle of abc is below 30 degrees": shortest^2 < R^2 = La Lb Lc / (4 D^2), i.e.
-/// 4 D^2 shortest^2 < La Lb Lc; degenerate triangles (D = 0) are below.
-inline bool oracle_below_30(const QPoint& a, const QPoint& b, const QPoint& c) {
+/// sin^2 of the smallest angle of abc as num / den = D^2 shortest / (La Lb Lc), with D twice the
+/// signed area, La, Lb, Lc the squared edge lengths and shortest the least of them (sin A = |BC| / 2R
+/// and R = |BC| |CA| |AB| / (2 |D|)).
+struct SmallestAngleSine2 {
+  mpq_class num, den;
+};
+inline SmallestAngleSine2 smallest_angle_sine2(const QPoint& a, const QPoint& b, const QPoint& c) {
   const mpq_class D = (a.x - c.x) * (b.y - c.y) - (a.y - c.y) * (b.x - c.x);
   const mpq_class la = squared_distance(b, c), lb = squared_distance(a, c), lc = squared_distance(a, b);
   mpq_class shortest = la;
   if (lb < shortest) shortest = lb;
   if (lc < shortest) shortest = lc;
-  return D == 0 || 4 * D * D * shortest < la * lb * lc;
+  return {D * D * shortest, la * lb * lc};
+}
+
+/// "The smallest angle of abc is below 30 degrees": sin^2 < 1/4; degenerate triangles (D = 0) are below.
+inline bool oracle_below_30(const QPoint& a, const QPoint& b, const QPoint& c) {
+  const SmallestAngleSine2 s = smallest_angle_sine2(a, b, c);
+  return s.num == 0 || 4 * s.num < s.den;
 }
 
 /// The circumcenter by Cramer's rule on absolute coordinates: |x - a|^2 = |x - b|^2 = |x - c|^2 is
