@@ -5,7 +5,8 @@
 //
 // Part 1 times gq::orientation / gq::incircle on Point2 (filtered(): the predicates' filter, then
 // their exact stages, counting which decided) against gq::orient2d / gq::incircle on the same doubles,
-// on random input, in thread CPU time, minimum of R repetitions. Target: at most 1.1x.
+// on random input, both reading the same Point2 arrays, in thread CPU time, minimum of R repetitions.
+// Target: at most 1.1x.
 // Part 2 runs every kernel predicate once over each input category of bench/cases.hpp and prints
 // how often each stage decided (the StageCounters of <gq/kernel/filtered.hpp>), as markdown.
 #include <gq/kernel/predicates.hpp>
@@ -62,21 +63,25 @@ int main(int argc, char** argv) {
   long sink = 0;
 
   std::printf("## Filtered wrapper against the bare predicate (random input, %zu cases, min of %d)\n\n", n, reps);
-  std::printf("| predicate | bare ns | kernel wrapper ns | ratio |\n|---|--:|--:|--:|\n");
+  std::printf("| predicate | stage counting | bare ns | kernel wrapper ns | ratio |\n|---|---|--:|--:|--:|\n");
+  for (const bool counting : {false, true}) {
+  gq::set_stage_counting(counting);
   {
     const gqbench::CaseSet s = gqbench::make_cases(gqbench::Pred::orient2d, gqbench::Category::random, n, 1);
     const std::vector<gq::Point2> p = as_points(s);
-    const double bare = time_per_call(n, reps, [&](std::size_t i) { const double* c = s[i]; return gq::orient2d(c, c + 2, c + 4); }, sink);
+    const double bare = time_per_call(n, reps, [&](std::size_t i) { return gq::orient2d(p[3 * i].data(), p[3 * i + 1].data(), p[3 * i + 2].data()); }, sink);
     const double wrapped = time_per_call(n, reps, [&](std::size_t i) { return gq::to_int(gq::orientation(p[3 * i], p[3 * i + 1], p[3 * i + 2])); }, sink);
-    std::printf("| orient2d | %.2f | %.2f | %.3f |\n", bare, wrapped, wrapped / bare);
+    std::printf("| orient2d | %s | %.2f | %.2f | %.3f |\n", counting ? "on" : "off", bare, wrapped, wrapped / bare);
   }
   {
     const gqbench::CaseSet s = gqbench::make_cases(gqbench::Pred::incircle, gqbench::Category::random, n, 2);
     const std::vector<gq::Point2> p = as_points(s);
-    const double bare = time_per_call(n, reps, [&](std::size_t i) { const double* c = s[i]; return gq::incircle(c, c + 2, c + 4, c + 6); }, sink);
+    const double bare = time_per_call(n, reps, [&](std::size_t i) { return gq::incircle(p[4 * i].data(), p[4 * i + 1].data(), p[4 * i + 2].data(), p[4 * i + 3].data()); }, sink);
     const double wrapped = time_per_call(n, reps, [&](std::size_t i) { return gq::to_int(gq::incircle(p[4 * i], p[4 * i + 1], p[4 * i + 2], p[4 * i + 3])); }, sink);
-    std::printf("| incircle | %.2f | %.2f | %.3f |\n", bare, wrapped, wrapped / bare);
+    std::printf("| incircle | %s | %.2f | %.2f | %.3f |\n", counting ? "on" : "off", bare, wrapped, wrapped / bare);
   }
+  }
+  gq::set_stage_counting(true);
 
   std::printf("\n## Stage counters: share of calls each stage decided, per input category (%zu cases)\n\n", n);
   std::printf("| predicate | category | calls | stage 1 | stage 2 | stage 3 |\n|---|---|--:|---|---|---|\n");

@@ -36,6 +36,12 @@ StageCounters::StageCounters(const char* name, std::initializer_list<const char*
   r.all.push_back(this);
 }
 
+namespace detail {
+std::atomic<bool> stage_counting{false};
+}
+
+void set_stage_counting(bool on) noexcept { detail::stage_counting.store(on, std::memory_order_relaxed); }
+
 std::uint64_t StageCounters::total() const noexcept {
   std::uint64_t t = 0;
   for (int i = 0; i < stages_; ++i) t += decided(i);

@@ -8,8 +8,10 @@
 //   static StageCounters counters("dot_sign", {"double filter", "rational"});
 //   return filtered(counters, [&] { return double_filter(...); }, [&] { return exact(...); });
 //
-// Counting is a relaxed load and store (no locked instruction), so it costs about a cycle; under
-// concurrent calls from several threads some counts can be lost, never corrupted.
+// Counting is off by default and costs a predictable branch then; set_stage_counting(true) turns it
+// on. A count is a relaxed load and store (no locked instruction), so under concurrent calls from
+// several threads some counts can be lost, never corrupted. On orient2d, whose filter takes about
+// 2 ns, the branch alone costs about 9% (docs/performance.md).
 #pragma once
 
 #include <array>
@@ -20,11 +22,21 @@
 #include <vector>
 
 #include <gq/kernel/interval.hpp>
+#include <gq/predicates.hpp>
 
 namespace gq {
 
 /// How often each stage of one filtered predicate decided. Objects register themselves on
 /// construction; all_stage_counters() lists them. Pre: at most max_stages stage names.
+namespace detail {
+extern std::atomic<bool> stage_counting;
+}
+
+/// Turns the counting of every StageCounters on or off (off at start). Thread-safe.
+void set_stage_counting(bool on) noexcept;
+/// Whether counting is on.
+inline bool stage_counting() noexcept { return detail::stage_counting.load(std::memory_order_relaxed); }
+
 class StageCounters {
  public:
   static constexpr int max_stages = 4;
@@ -34,6 +46,7 @@ class StageCounters {
   StageCounters& operator=(const StageCounters&) = delete;
 
   void count(int stage) noexcept {
+    if (!stage_counting()) return;
     auto& c = decided_[static_cast<std::size_t>(stage)];
     c.store(c.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
   }
@@ -82,6 +95,21 @@ template <class... Stages>
 Sign filtered(StageCounters& counters, Stages&&... stages) {
   static_assert(sizeof...(Stages) >= 1 && sizeof...(Stages) <= StageCounters::max_stages);
   return detail::run_stages<0>(counters, std::forward<Stages>(stages)...);
+}
+
+/// The same pattern when the first stage is one of the inline filters of <gq/predicates.hpp>, given
+/// by its value (det and error bound): its sign when |det| > bound, else exact(det, bound). Written
+/// out rather than through filtered() so that the fast path is exactly the bare predicate's plus the
+/// count (the generic mapping through UncertainSign cost 15% of orient2d on random input).
+template <class Exact>
+Sign filtered_value(StageCounters& counters, const gq::detail::FilterValue& value, Exact&& exact) {
+  if (value.decided()) {
+    counters.count(0);
+    return value.det > 0.0 ? Sign::positive : Sign::negative;
+  }
+  const Sign s = std::forward<Exact>(exact)(value.det, value.bound);
+  counters.count(1);
+  return s;
 }
 
 /// The UncertainSign of a double filter: the sign of value when |value| > bound, else uncertain.

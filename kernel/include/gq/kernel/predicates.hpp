@@ -17,34 +17,37 @@ extern StageCounters orient2d, incircle, orient3d, insphere;
 
 /// +1 (positive) if a, b, c are counterclockwise, negative if clockwise, zero if collinear.
 inline Sign orientation(const Point2& a, const Point2& b, const Point2& c) noexcept {
-  return filtered(
-      counters::orient2d, [&] { return from_filter(orient2d_filter(a.data(), b.data(), c.data())); },
-      [&] { return sign_of(detail::orient2d_exact(a.data(), b.data(), c.data())); });
+  return filtered_value(
+      counters::orient2d, detail::orient2d_value(a.data(), b.data(), c.data()),
+      [&](double det, double bound) { return sign_of(detail::orient2d_slow(a.data(), b.data(), c.data(), det, bound)); });
 }
 
 /// For counterclockwise a, b, c: positive if d is inside their circumcircle, negative outside,
 /// zero on it (reversed for clockwise a, b, c).
 inline Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) noexcept {
-  return filtered(
-      counters::incircle, [&] { return from_filter(incircle_filter(a.data(), b.data(), c.data(), d.data())); },
-      [&] { return sign_of(detail::incircle_exact(a.data(), b.data(), c.data(), d.data())); });
+  return filtered_value(
+      counters::incircle, detail::incircle_value(a.data(), b.data(), c.data(), d.data()), [&](double det, double bound) {
+        return sign_of(detail::incircle_slow(a.data(), b.data(), c.data(), d.data(), det, bound));
+      });
 }
 
 /// Positive if d lies below the plane of a, b, c (seen counterclockwise from above), negative
 /// above, zero if coplanar: the sign of det[a-d; b-d; c-d].
 inline Sign orientation(const Point3& a, const Point3& b, const Point3& c, const Point3& d) noexcept {
-  return filtered(
-      counters::orient3d, [&] { return from_filter(orient3d_filter(a.data(), b.data(), c.data(), d.data())); },
-      [&] { return sign_of(detail::orient3d_exact(a.data(), b.data(), c.data(), d.data())); });
+  return filtered_value(
+      counters::orient3d, detail::orient3d_value(a.data(), b.data(), c.data(), d.data()), [&](double det, double bound) {
+        return sign_of(detail::orient3d_slow(a.data(), b.data(), c.data(), d.data(), det, bound));
+      });
 }
 
 /// For positively oriented a, b, c, d: positive if e is inside their circumsphere, negative outside,
 /// zero on it.
 inline Sign insphere(const Point3& a, const Point3& b, const Point3& c, const Point3& d, const Point3& e) noexcept {
-  return filtered(
-      counters::insphere,
-      [&] { return from_filter(insphere_filter(a.data(), b.data(), c.data(), d.data(), e.data())); },
-      [&] { return sign_of(detail::insphere_exact(a.data(), b.data(), c.data(), d.data(), e.data())); });
+  return filtered_value(
+      counters::insphere, detail::insphere_value(a.data(), b.data(), c.data(), d.data(), e.data()),
+      [&](double det, double bound) {
+        return sign_of(detail::insphere_slow(a.data(), b.data(), c.data(), d.data(), e.data(), det, bound));
+      });
 }
 
 /// The sign of the dot product (a - b) . (c - b): positive when the angle abc is acute, zero when
