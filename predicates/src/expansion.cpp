@@ -56,31 +56,4 @@ int scale_expansion_twice(int elen, const double* e, double b, double* scratch, 
   return scale_expansion(n, scratch, b, h);
 }
 
-int compress(int elen, double* e) noexcept {
-  if (elen <= 1) return elen;
-  // Top-down pass: accumulate from the largest component, keeping the parts that do not fit.
-  int bottom = elen - 1;
-  double q = e[bottom];
-  for (int i = elen - 2; i >= 0; --i) {
-    double big, small;
-    fast_two_sum(q, e[i], big, small);
-    if (small != 0.0) {
-      e[bottom--] = big;
-      q = small;
-    } else {
-      q = big;
-    }
-  }
-  // Bottom-up pass: renormalise into a nonoverlapping, increasing expansion.
-  int top = 0;
-  for (int i = bottom + 1; i < elen; ++i) {
-    double big, small;
-    fast_two_sum(e[i], q, big, small);
-    if (small != 0.0) e[top++] = small;
-    q = big;
-  }
-  if (q != 0.0) e[top++] = q;
-  return top;
-}
-
 }  // namespace gq::detail

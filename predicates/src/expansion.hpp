@@ -70,19 +70,9 @@ int scale_expansion(int elen, const double* e, double b, double* h) noexcept;
 // h must hold 4 * elen doubles.
 int scale_expansion_twice(int elen, const double* e, double b, double* scratch, double* h) noexcept;
 
-// Rewrites e in place as an equal expansion with (usually far) fewer components. Returns the length.
-int compress(int elen, double* e) noexcept;
-
 // Negates e in place.
 inline void negate(int elen, double* e) noexcept {
   for (int i = 0; i < elen; ++i) e[i] = -e[i];
-}
-
-// Sum of the components: an approximation of the value, with the value's sign when elen > 0.
-inline double estimate(int elen, const double* e) noexcept {
-  double q = 0.0;
-  for (int i = 0; i < elen; ++i) q += e[i];
-  return q;
 }
 
 // The exact sign of the value: the sign of its largest (last) component, 0 for the empty expansion.

@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "expansion.hpp"
+
 namespace gq::detail {
 
 enum class Range {
@@ -103,8 +105,7 @@ bool integer_differences(const double* const (&in)[N], std::int64_t (&out)[N - 1
     for (std::size_t j = 0; j < Dim; ++j) {
       const double a = in[i][j], b = in[N - 1][j];
       const double x = a - b;
-      const double bv = a - x, av = x + bv;
-      exact &= ((a - av) + (bv - b)) == 0.0;
+      exact &= two_diff_tail(a, b, x) == 0.0;
       const double ax = std::fabs(x);
       m = ax > m ? ax : m;
       d[i][j] = x;

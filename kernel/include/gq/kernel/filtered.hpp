@@ -120,9 +120,4 @@ inline UncertainSign sign_beyond(double value, double bound) noexcept {
   return UncertainSign::uncertain;
 }
 
-/// The UncertainSign of a filter of <gq/predicates.hpp> (+1, -1, or 0 for undecided).
-inline UncertainSign from_filter(int s) noexcept {
-  return s > 0 ? UncertainSign::positive : (s < 0 ? UncertainSign::negative : UncertainSign::uncertain);
-}
-
 }  // namespace gq
