@@ -306,10 +306,10 @@ int insphere_in_window(const double* a, const double* b, const double* c, const 
 // ---------------------------------------------------------------------------------------------
 // Entry points from the inline filters.
 
-int orient2d_slow(const double* a, const double* b, const double* c, double det,
-                 double bound) noexcept {
+// Everything after the zero certificate, kept out of orient2d_slow so that the certificate's path
+// does not pay for this function's frame.
+[[gnu::noinline]] static int orient2d_stages(const double* a, const double* b, const double* c) noexcept {
   const double* const in[3] = {a, b, c};
-  if (certified_zero<3, 2>(in, 2, det, bound)) return 0;
 #if GQ_HAVE_INT128
   {
     std::int64_t q[2][2];
@@ -327,15 +327,22 @@ int orient2d_slow(const double* a, const double* b, const double* c, double det,
   return orient2d_in_window(p, p + 2, p + 4, lsb);
 }
 
+int orient2d_slow(const double* a, const double* b, const double* c, double det,
+                 double bound) noexcept {
+  const double* const in[3] = {a, b, c};
+  if (certified_zero<3, 2>(in, 2, det, bound)) return 0;
+  return orient2d_stages(a, b, c);
+}
+
 int orient2d_exact(const double* a, const double* b, const double* c) noexcept {
   const FilterValue v = orient2d_value(a, b, c);
   return v.decided() ? v.sign() : orient2d_slow(a, b, c, v.det, v.bound);
 }
 
-int orient3d_slow(const double* a, const double* b, const double* c, const double* d, double det,
-                 double bound) noexcept {
+// Everything after the zero certificate, kept out of orient3d_slow so that the certificate's path
+// does not pay for this function's frame.
+[[gnu::noinline]] static int orient3d_stages(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double* const in[4] = {a, b, c, d};
-  if (certified_zero<4, 3>(in, 3, det, bound)) return 0;
 #if GQ_HAVE_INT128
   {
     std::int64_t q[3][3];
@@ -353,15 +360,22 @@ int orient3d_slow(const double* a, const double* b, const double* c, const doubl
   return orient3d_in_window(p, p + 3, p + 6, p + 9, lsb);
 }
 
+int orient3d_slow(const double* a, const double* b, const double* c, const double* d, double det,
+                 double bound) noexcept {
+  const double* const in[4] = {a, b, c, d};
+  if (certified_zero<4, 3>(in, 3, det, bound)) return 0;
+  return orient3d_stages(a, b, c, d);
+}
+
 int orient3d_exact(const double* a, const double* b, const double* c, const double* d) noexcept {
   const FilterValue v = orient3d_value(a, b, c, d);
   return v.decided() ? v.sign() : orient3d_slow(a, b, c, d, v.det, v.bound);
 }
 
-int incircle_slow(const double* a, const double* b, const double* c, const double* d, double det,
-                 double bound) noexcept {
+// Everything after the zero certificate, kept out of incircle_slow so that the certificate's path
+// does not pay for this function's frame.
+[[gnu::noinline]] static int incircle_stages(const double* a, const double* b, const double* c, const double* d) noexcept {
   const double* const in[4] = {a, b, c, d};
-  if (certified_zero<4, 2>(in, 4, det, bound)) return 0;
 #if GQ_HAVE_INT128
   {
     std::int64_t q[3][2];
@@ -379,15 +393,22 @@ int incircle_slow(const double* a, const double* b, const double* c, const doubl
   return incircle_in_window(p, p + 2, p + 4, p + 6, lsb);
 }
 
+int incircle_slow(const double* a, const double* b, const double* c, const double* d, double det,
+                 double bound) noexcept {
+  const double* const in[4] = {a, b, c, d};
+  if (certified_zero<4, 2>(in, 4, det, bound)) return 0;
+  return incircle_stages(a, b, c, d);
+}
+
 int incircle_exact(const double* a, const double* b, const double* c, const double* d) noexcept {
   const FilterValue v = incircle_value(a, b, c, d);
   return v.decided() ? v.sign() : incircle_slow(a, b, c, d, v.det, v.bound);
 }
 
-int insphere_slow(const double* a, const double* b, const double* c, const double* d, const double* e, double det,
-                 double bound) noexcept {
+// Everything after the zero certificate, kept out of insphere_slow so that the certificate's path
+// does not pay for this function's frame.
+[[gnu::noinline]] static int insphere_stages(const double* a, const double* b, const double* c, const double* d, const double* e) noexcept {
   const double* const in[5] = {a, b, c, d, e};
-  if (certified_zero<5, 3>(in, 5, det, bound)) return 0;
 #if GQ_HAVE_INT128
   {
     std::int64_t q[4][3];
@@ -403,6 +424,13 @@ int insphere_slow(const double* a, const double* b, const double* c, const doubl
     case Range::in_window: break;
   }
   return insphere_in_window(p, p + 3, p + 6, p + 9, p + 12, lsb);
+}
+
+int insphere_slow(const double* a, const double* b, const double* c, const double* d, const double* e, double det,
+                 double bound) noexcept {
+  const double* const in[5] = {a, b, c, d, e};
+  if (certified_zero<5, 3>(in, 5, det, bound)) return 0;
+  return insphere_stages(a, b, c, d, e);
 }
 
 int insphere_exact(const double* a, const double* b, const double* c, const double* d,

@@ -19,6 +19,10 @@
 #include <cstdint>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "expansion.hpp"
 
 namespace gq::detail {
@@ -70,22 +74,52 @@ inline double power_of_two(int e) noexcept {
 // a multiple of T^k > 2 s >= |D|, so D = 0. "x is a multiple of T" is tested as (x + C) - C == x with
 // C = 1.5 * 2^(52 + t), which rounds x to the multiples of T, for |x| < 2^(51 + t); larger
 // coordinates simply fail the test. False means "no certificate", never "nonzero".
+// Pairs of doubles, for the certificate's per-coordinate test (GCC and Clang vector extensions:
+// SSE2 on x86-64, NEON on AArch64, plain scalar code elsewhere). Element-wise arithmetic is
+// IEEE arithmetic, each operation rounded once, as for scalars.
+using Pair = double __attribute__((vector_size(16)));
+using PairMask = long long __attribute__((vector_size(16)));
+
+inline Pair load_pair(const double* p) noexcept { return Pair{p[0], p[1]}; }
+
+// Lanes where |x| < limit and x is a multiple of T (see certified_zero): all ones, else zero.
+inline PairMask lattice_lanes(Pair x, Pair c, Pair limit) noexcept {
+  const PairMask abs_bits = reinterpret_cast<PairMask>(x) & PairMask{0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+  const Pair ax = reinterpret_cast<Pair>(abs_bits);
+  return (ax < limit) & (((x + c) - c) == x);
+}
+
 template <std::size_t N, std::size_t Dim>
 bool certified_zero(const double* const (&in)[N], int k, double det, double bound) noexcept {
+  static_assert(Dim == 2 || Dim == 3);
   const double s = std::fabs(det) + bound;
   if (!(s < 0x1p900 && s >= 0x1p-1000)) return false;  // NaN, Inf, or out of the useful range
   const int es = static_cast<int>(std::bit_cast<std::uint64_t>(s) >> 52) - 1023;  // s < 2^(es+1)
   // k t >= es + 2, so T^k >= 2^(es + 2) > 2 s.
   const int num = es + 2;
-  const int t = num >= 0 ? (num + k - 1) / k : -((-num) / k);
-  const double c = 1.5 * power_of_two(52 + t), limit = power_of_two(51 + t);
-  bool ok = true;
-  for (std::size_t i = 0; i < N; ++i)
-    for (std::size_t j = 0; j < Dim; ++j) {
-      const double x = in[i][j];
-      ok &= (std::fabs(x) < limit) & (((x + c) - c) == x);
-    }
-  return ok;
+  // t = ceil(num / k), without a branch on the sign of num (it varies with the input's scale, and a
+  // mispredicted branch costs as much as the rest of the test): num > -1200, so the biased
+  // numerator is positive and the division truncates like a floor.
+  const int t = (num + 1200 * k + k - 1) / k - 1200;
+  // c = 1.5 * 2^(52 + t) and limit = 2^(51 + t), built from their bits (a short dependency chain:
+  // this test is the whole cost of an exactly degenerate call).
+  const auto biased = static_cast<std::uint64_t>(t + 1023 + 51);
+  const double c = std::bit_cast<double>(((biased + 1) << 52) | (std::uint64_t{1} << 51));
+  const double limit = std::bit_cast<double>(biased << 52);
+  const Pair cc{c, c}, ll{limit, limit};
+  PairMask ok = {-1, -1};
+  if constexpr (Dim == 2) {
+    for (std::size_t i = 0; i < N; ++i) ok &= lattice_lanes(load_pair(in[i]), cc, ll);
+  } else {
+    for (std::size_t i = 0; i < N; ++i) ok &= lattice_lanes(load_pair(in[i]), cc, ll);
+    for (std::size_t i = 0; i + 1 < N; i += 2) ok &= lattice_lanes(Pair{in[i][2], in[i + 1][2]}, cc, ll);
+    if constexpr (N % 2 == 1) ok &= lattice_lanes(Pair{in[N - 1][2], in[N - 1][2]}, cc, ll);
+  }
+#if defined(__SSE2__)
+  return _mm_movemask_pd(reinterpret_cast<__m128d>(ok)) == 3;
+#else
+  return (ok[0] & ok[1]) != 0;
+#endif
 }
 
 // The integer stage, for exact degeneracies of input whose coordinate differences have few
