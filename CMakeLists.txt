@@ -16,6 +16,7 @@ option(GQ_BUILD_BENCH "Build the side-by-side benchmarks (CGAL comparators when 
 option(GQ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors in gqmesh's own targets" OFF)
 set(GQ_SANITIZE "" CACHE STRING "Sanitizers for gqmesh's own targets, e.g. address,undefined")
 option(GQ_INSTALL "Generate the install rules" ${GQ_TOP_LEVEL})
+option(GQ_STAGE_COUNTERS "Count the inline first stage of the kernel's filtered predicates (costs up to 10% on orient2d)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES AND GQ_TOP_LEVEL)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -43,7 +43,15 @@ if(GQ_BUILD_TESTS)
   set_tests_properties(bench.predicates.agreement PROPERTIES LABELS "bench" TIMEOUT 300)
 endif()
 
-# The kernel's filtered wrapper against the bare predicate, and its stage counters.
+# The kernel's filtered wrapper against the bare predicate (the kernel as configured), and its stage
+# counters (the copy with every stage counted).
 add_executable(gq_bench_kernel kernel_bench.cpp cases.cpp)
 gq_target_options(gq_bench_kernel)
 target_link_libraries(gq_bench_kernel PRIVATE gq::kernel)
+target_compile_definitions(gq_bench_kernel PRIVATE GQ_BENCH_STAGE_COUNTERS=0)
+# Both timed loops start on a 64-byte boundary, so neither gains or loses from where the linker put it.
+target_compile_options(gq_bench_kernel PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-falign-loops=64>)
+add_executable(gq_bench_stage_counters kernel_bench.cpp cases.cpp)
+gq_target_options(gq_bench_stage_counters)
+target_link_libraries(gq_bench_stage_counters PRIVATE gq::kernel_counted)
+target_compile_definitions(gq_bench_stage_counters PRIVATE GQ_BENCH_STAGE_COUNTERS=1)

@@ -14,6 +14,7 @@ install(TARGETS gq_predicates gq_kernel gq_mesher gq_gqmesh
 foreach(layer predicates kernel mesher)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/${layer}/include/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
+install(FILES "${GQ_KERNEL_CONFIG_INCLUDE}/gq/kernel/build_config.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gq/kernel)
 if(TARGET gqmesh)
   install(TARGETS gqmesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

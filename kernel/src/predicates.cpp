@@ -25,8 +25,9 @@ Registry& registry() {
 }
 }  // namespace
 
-StageCounters::StageCounters(const char* name, std::initializer_list<const char*> stage_names) noexcept
-    : name_(name) {
+StageCounters::StageCounters(const char* name, std::initializer_list<const char*> stage_names,
+                             FirstStage first) noexcept
+    : name_(name), first_counted_(first == FirstStage::counted || GQ_STAGE_COUNTERS) {
   for (const char* s : stage_names) {
     if (stages_ == max_stages) break;
     stage_names_[static_cast<std::size_t>(stages_++)] = s;
@@ -63,10 +64,10 @@ void reset_stage_counters() noexcept {
 }
 
 namespace counters {
-StageCounters orient2d("orient2d", {"double filter", "exact (predicates/)"});
-StageCounters incircle("incircle", {"double filter", "exact (predicates/)"});
-StageCounters orient3d("orient3d", {"double filter", "exact (predicates/)"});
-StageCounters insphere("insphere", {"double filter", "exact (predicates/)"});
+StageCounters orient2d("orient2d", {"double filter", "exact (predicates/)"}, StageCounters::FirstStage::inline_filter);
+StageCounters incircle("incircle", {"double filter", "exact (predicates/)"}, StageCounters::FirstStage::inline_filter);
+StageCounters orient3d("orient3d", {"double filter", "exact (predicates/)"}, StageCounters::FirstStage::inline_filter);
+StageCounters insphere("insphere", {"double filter", "exact (predicates/)"}, StageCounters::FirstStage::inline_filter);
 StageCounters dot_sign("dot_sign", {"double filter", "rational"});
 StageCounters squared_distance("compare_squared_distance", {"double filter", "rational"});
 StageCounters smallest_angle("smallest_angle_below", {"interval", "rational"});

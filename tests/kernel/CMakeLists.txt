@@ -1,6 +1,8 @@
-# The kernel layer's suites, two Boost.Test executables:
+# The kernel layer's suites, Boost.Test executables:
 #   test_kernel_constructions  circumcenters, off-centers, segment crossings and splits
 #   test_kernel_predicates     the kernel's predicates, conversions and intervals (kernel_predicates.cpp)
+#   test_kernel_counters       the stage counters, against gq::kernel as configured and (a second
+#                              executable from the same source) against gq::kernel_counted
 # CTest runs each Boost.Test suite of each executable as its own test, named after the property.
 
 # Boost.Test suites, in the order the sources define them. Keep in step with the
@@ -24,18 +26,23 @@ set(GQ_KERNEL_PREDICATE_SUITES
   constructed_points
   number_conversions_and_intervals)
 
-function(gq_add_kernel_tests target)
-  target_link_libraries(${target} PRIVATE gq::kernel gq_test_support Boost::unit_test_framework)
+function(gq_add_kernel_tests target kernel prefix)
+  target_link_libraries(${target} PRIVATE ${kernel} gq_test_support Boost::unit_test_framework)
   target_compile_definitions(${target} PRIVATE BOOST_TEST_DYN_LINK)
   gq_target_options(${target})
   foreach(suite IN LISTS ARGN)
-    add_test(NAME kernel.${suite} COMMAND ${target} --run_test=${suite} --log_level=message)
-    set_tests_properties(kernel.${suite} PROPERTIES LABELS "unit;kernel" TIMEOUT 600)
+    add_test(NAME ${prefix}.${suite} COMMAND ${target} --run_test=${suite} --log_level=message)
+    set_tests_properties(${prefix}.${suite} PROPERTIES LABELS "unit;kernel" TIMEOUT 600)
   endforeach()
 endfunction()
 
 add_executable(test_kernel_constructions main.cpp circumcenters.cpp off_centers.cpp segments.cpp invalid_input.cpp)
-gq_add_kernel_tests(test_kernel_constructions ${GQ_KERNEL_CONSTRUCTION_SUITES})
+gq_add_kernel_tests(test_kernel_constructions gq::kernel kernel ${GQ_KERNEL_CONSTRUCTION_SUITES})
 
 add_executable(test_kernel_predicates kernel_predicates.cpp)
-gq_add_kernel_tests(test_kernel_predicates ${GQ_KERNEL_PREDICATE_SUITES})
+gq_add_kernel_tests(test_kernel_predicates gq::kernel kernel ${GQ_KERNEL_PREDICATE_SUITES})
+
+add_executable(test_kernel_counters stage_counters.cpp)
+gq_add_kernel_tests(test_kernel_counters gq::kernel kernel stage_counters)
+add_executable(test_kernel_counters_compiled_in stage_counters.cpp)
+gq_add_kernel_tests(test_kernel_counters_compiled_in gq::kernel_counted kernel_counted stage_counters)

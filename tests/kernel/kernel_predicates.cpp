@@ -269,26 +269,6 @@ BOOST_AUTO_TEST_CASE(predicates_on_rational_points_match_oracle) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(stage_counters_record_every_call) {
-  gq::set_stage_counting(true);
-  gq::counters::orient2d_constructed.reset();
-  const gq::ExactPoint2 a(gq::Rational(1) / 3, gq::Rational(1) / 3), b(gq::Rational(2) / 3, gq::Rational(2) / 3);
-  const gq::ExactPoint2 m(gq::Rational(1) / 2, gq::Rational(1) / 2);
-  const Point2 up{0.5, 1.0};
-  BOOST_TEST(si(gq::orientation(a, b, up)) == 1);  // decided by intervals
-  BOOST_TEST(si(gq::orientation(a, b, m)) == 0);   // exactly collinear: only rationals can say so
-  const auto& c = gq::counters::orient2d_constructed;
-  BOOST_TEST(c.total() == 2u);
-  BOOST_TEST(c.decided(1) == 1u);
-  BOOST_TEST(c.decided(2) == 1u);
-  bool listed = false;
-  for (const gq::StageCounters* s : gq::all_stage_counters()) listed = listed || s == &c;
-  BOOST_TEST(listed);
-  gq::set_stage_counting(false);  // off: calls are not counted
-  BOOST_TEST(si(gq::orientation(a, b, m)) == 0);
-  BOOST_TEST(c.total() == 2u);
-}
-
 BOOST_AUTO_TEST_SUITE_END()
 
 // ---------------------------------------------------------------------------------------------

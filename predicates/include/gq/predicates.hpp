@@ -106,7 +106,8 @@ inline int orient2d_filter(const double* a, const double* b, const double* c) no
 /// 0 if collinear (exactly). Pre: a, b, c point to 2 doubles each. Returns 0 if any is NaN or Inf.
 inline int orient2d(const double* a, const double* b, const double* c) noexcept {
   const detail::FilterValue v = detail::orient2d_value(a, b, c);
-  return v.decided() ? v.sign() : detail::orient2d_slow(a, b, c, v.det, v.bound);
+  if (v.decided()) [[likely]] return v.det > 0.0 ? 1 : -1;
+  return detail::orient2d_slow(a, b, c, v.det, v.bound);
 }
 
 namespace detail {
@@ -141,7 +142,8 @@ inline int orient3d_filter(const double* a, const double* b, const double* c, co
 /// Pre: each argument points to 3 doubles. Returns 0 if any is NaN or Inf.
 inline int orient3d(const double* a, const double* b, const double* c, const double* d) noexcept {
   const detail::FilterValue v = detail::orient3d_value(a, b, c, d);
-  return v.decided() ? v.sign() : detail::orient3d_slow(a, b, c, d, v.det, v.bound);
+  if (v.decided()) [[likely]] return v.det > 0.0 ? 1 : -1;
+  return detail::orient3d_slow(a, b, c, d, v.det, v.bound);
 }
 
 namespace detail {
@@ -178,7 +180,8 @@ inline int incircle_filter(const double* a, const double* b, const double* c, co
 /// Pre: each argument points to 2 doubles. Returns 0 if any is NaN or Inf.
 inline int incircle(const double* a, const double* b, const double* c, const double* d) noexcept {
   const detail::FilterValue v = detail::incircle_value(a, b, c, d);
-  return v.decided() ? v.sign() : detail::incircle_slow(a, b, c, d, v.det, v.bound);
+  if (v.decided()) [[likely]] return v.det > 0.0 ? 1 : -1;
+  return detail::incircle_slow(a, b, c, d, v.det, v.bound);
 }
 
 namespace detail {
@@ -244,7 +247,8 @@ inline int insphere_filter(const double* a, const double* b, const double* c, co
 inline int insphere(const double* a, const double* b, const double* c, const double* d,
                     const double* e) noexcept {
   const detail::FilterValue v = detail::insphere_value(a, b, c, d, e);
-  return v.decided() ? v.sign() : detail::insphere_slow(a, b, c, d, e, v.det, v.bound);
+  if (v.decided()) [[likely]] return v.det > 0.0 ? 1 : -1;
+  return detail::insphere_slow(a, b, c, d, e, v.det, v.bound);
 }
 
 }  // namespace gq

@@ -8,10 +8,16 @@
 //   static StageCounters counters("dot_sign", {"double filter", "rational"});
 //   return filtered(counters, [&] { return double_filter(...); }, [&] { return exact(...); });
 //
-// Counting is off by default and costs a predictable branch then; set_stage_counting(true) turns it
+// Counting is off at start and costs a predictable branch then; set_stage_counting(true) turns it
 // on. A count is a relaxed load and store (no locked instruction), so under concurrent calls from
-// several threads some counts can be lost, never corrupted. On orient2d, whose filter takes about
-// 2 ns, the branch alone costs about 9% (docs/performance.md).
+// several threads some counts can be lost, never corrupted.
+//
+// One exception, for speed: the four predicates backed by <gq/predicates.hpp> (orientation and
+// incircle on Point2, orientation and insphere on Point3) take 2 to 15 ns when their inline filter
+// decides, and even the branch on the switch costs up to 10% of orient2d there. Their first stage is
+// therefore counted only in a kernel built with the CMake option GQ_STAGE_COUNTERS=ON
+// (gq/kernel/build_config.hpp says how this copy was built); otherwise their StageCounters report
+// first_stage_counted() == false and count only the calls that reach the exact stages.
 #pragma once
 
 #include <array>
@@ -21,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include <gq/kernel/build_config.hpp>
 #include <gq/kernel/interval.hpp>
 #include <gq/predicates.hpp>
 
@@ -41,7 +48,11 @@ class StageCounters {
  public:
   static constexpr int max_stages = 4;
 
-  StageCounters(const char* name, std::initializer_list<const char*> stage_names) noexcept;
+  /// Whether stage 0 is an inline filter counted only with GQ_STAGE_COUNTERS (see above).
+  enum class FirstStage { counted, inline_filter };
+
+  StageCounters(const char* name, std::initializer_list<const char*> stage_names,
+                FirstStage first = FirstStage::counted) noexcept;
   StageCounters(const StageCounters&) = delete;
   StageCounters& operator=(const StageCounters&) = delete;
 
@@ -53,6 +64,9 @@ class StageCounters {
   std::uint64_t decided(int stage) const noexcept {
     return decided_[static_cast<std::size_t>(stage)].load(std::memory_order_relaxed);
   }
+  /// Whether decided(0) counts anything: false for an inline first stage in a kernel built without
+  /// GQ_STAGE_COUNTERS. total() is then the number of calls that reached the later stages.
+  bool first_stage_counted() const noexcept { return first_counted_; }
   std::uint64_t total() const noexcept;
   void reset() noexcept;
   const char* name() const noexcept { return name_; }
@@ -62,6 +76,7 @@ class StageCounters {
  private:
   const char* name_;
   int stages_ = 0;
+  bool first_counted_ = true;
   std::array<const char*, max_stages> stage_names_{};
   std::array<std::atomic<std::uint64_t>, max_stages> decided_{};
 };
@@ -99,12 +114,15 @@ Sign filtered(StageCounters& counters, Stages&&... stages) {
 
 /// The same pattern when the first stage is one of the inline filters of <gq/predicates.hpp>, given
 /// by its value (det and error bound): its sign when |det| > bound, else exact(det, bound). Written
-/// out rather than through filtered() so that the fast path is exactly the bare predicate's plus the
-/// count (the generic mapping through UncertainSign cost 15% of orient2d on random input).
+/// out rather than through filtered() so that the fast path is exactly the bare predicate's (the
+/// generic mapping through UncertainSign cost 15% of orient2d on random input); the fast path is
+/// counted only when GQ_STAGE_COUNTERS is on (the counters' FirstStage::inline_filter).
 template <class Exact>
 Sign filtered_value(StageCounters& counters, const gq::detail::FilterValue& value, Exact&& exact) {
-  if (value.decided()) {
+  if (value.decided()) [[likely]] {
+#if GQ_STAGE_COUNTERS
     counters.count(0);
+#endif
     return value.det > 0.0 ? Sign::positive : Sign::negative;
   }
   const Sign s = std::forward<Exact>(exact)(value.det, value.bound);
