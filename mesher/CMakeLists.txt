@@ -1,4 +1,12 @@
-add_library(gq_mesher src/mesher.cpp)
+add_library(gq_mesher
+  src/mesher.cpp
+  src/triangulation.cpp
+  src/spatial_sort.cpp
+  src/segments.cpp
+  src/remove.cpp
+  src/travel.cpp
+  src/validate.cpp
+  src/domain.cpp)
 add_library(gq::mesher ALIAS gq_mesher)
 set_target_properties(gq_mesher PROPERTIES EXPORT_NAME mesher OUTPUT_NAME gq_mesher POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gq_mesher PUBLIC

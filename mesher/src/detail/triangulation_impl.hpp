@@ -1,0 +1,106 @@
+// The internals of gq::Triangulation shared by its source files: storage helpers, the geometric
+// questions by vertex index, and the elementary operations (make/free triangles, flip, link).
+// Never installed.
+#pragma once
+
+#include <gq/kernel/error.hpp>
+#include <gq/kernel/predicates.hpp>
+#include <gq/mesher/triangulation.hpp>
+
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace gq {
+
+// Where a point lies relative to the triangulation (result of locate()).
+struct Location {
+  enum Kind : std::uint8_t { inside, on_edge, on_vertex, outside, empty } kind = empty;
+  TriangleId triangle = no_index;  // inside / on_edge: a real triangle; outside: a ghost whose
+                                   // open half-plane contains the point
+  CornerId corner = no_index;      // on_edge: the corner facing that edge; on_vertex: the corner at it
+};
+
+struct TriangulationImpl {
+  using Tr = Triangulation;
+
+  static constexpr CornerId next(CornerId c) noexcept { return c % 3 == 2 ? c - 2 : c + 1; }
+  static constexpr CornerId prev(CornerId c) noexcept { return c % 3 == 0 ? c + 2 : c - 1; }
+  static constexpr TriangleId tri(CornerId c) noexcept { return c / 3; }
+
+  // --- geometric questions by index (finite vertices only) ---------------------------------------
+  static Sign orient(const Tr& tr, VertexId a, VertexId b, VertexId c) {
+    return orientation(tr.points_[a], tr.points_[b], tr.points_[c]);
+  }
+  static Sign orient(const Tr& tr, VertexId a, VertexId b, const Point2& p) {
+    return orientation(tr.points_[a], tr.points_[b], p);
+  }
+  // The generalised in-circle test of Bowyer-Watson with ghost triangles: is p strictly inside the
+  // circumcircle of triangle t, where the "circle" of a ghost (a, b, infinite) is the open half-plane
+  // left of a -> b plus the open segment ab?
+  static bool in_circle(const Tr& tr, TriangleId t, const Point2& p);
+  // The same for the vertex opposite the edge facing corner c: is vertex(opp[c]) inside the circle
+  // of c's triangle? (Lawson's test; false when the opposite vertex is infinite.)
+  static bool edge_is_illegal(const Tr& tr, CornerId c);
+
+  // --- storage ----------------------------------------------------------------------------------
+  static bool is_ghost(const Tr& tr, TriangleId t) {
+    return tr.tv_[3 * t] == infinite_vertex || tr.tv_[3 * t + 1] == infinite_vertex ||
+           tr.tv_[3 * t + 2] == infinite_vertex;
+  }
+  static TriangleId new_triangle(Tr& tr);
+  static void free_triangle(Tr& tr, TriangleId t);
+  // Sets the vertices of slot t (a, b, c counterclockwise) and their vertex_corner_ entries, keeping
+  // real_triangles_ counted. Does not touch opp_ or labels.
+  static void set_triangle(Tr& tr, TriangleId t, VertexId a, VertexId b, VertexId c);
+  static void link(Tr& tr, CornerId a, CornerId b) {
+    tr.opp_[a] = b;
+    tr.opp_[b] = a;
+  }
+  static bool has_labels(const Tr& tr) { return !tr.edge_label_.empty(); }
+  static void ensure_labels(Tr& tr);
+  static std::uint32_t new_label(Tr& tr, std::vector<SegmentId> segments);
+  static void release_label(Tr& tr, std::uint32_t label);
+  // Labels both corners of the edge facing c with (a copy of) label `from` (no_index: unconstrained).
+  static void set_edge_label(Tr& tr, CornerId c, std::uint32_t label);
+  static void clear_edge_label(Tr& tr, CornerId c);
+  static void add_segment_to_edge(Tr& tr, CornerId c, SegmentId s, BuildReport* report);
+
+  // Flips the edge facing corner c (pre: unconstrained, both triangles real, the quadrilateral
+  // strictly convex). Returns the corner facing the new edge in one of the new triangles
+  // (vertex(c) is then the vertex of that corner... see the definition).
+  static CornerId flip(Tr& tr, CornerId c);
+  // Lawson's flips from the edges on the stack (corners) until every unconstrained edge reached is
+  // locally Delaunay.
+  static void legalize(Tr& tr, std::vector<CornerId>& stack);
+
+  // --- point location and insertion --------------------------------------------------------------
+  static Location locate(const Tr& tr, const Point2& p, CornerId start, std::uint64_t& rng);
+  // Inserts a vertex for p at loc (not on_vertex) by Bowyer-Watson and returns it: a new vertex, or
+  // `existing` (a vertex already stored with coordinates p but not yet in any triangle).
+  static VertexId insert_at(Tr& tr, const Point2& p, const Location& loc, VertexKind kind,
+                            VertexId existing = no_index);
+  static VertexId add_vertex(Tr& tr, const Point2& p, VertexKind kind);
+  // Inserts p while the triangulation has no triangle yet (collects points until a non-collinear
+  // triple exists). Returns the vertex.
+  static VertexId insert_pending(Tr& tr, const Point2& p, VertexKind kind);
+  static VertexId insert_point(Tr& tr, const Point2& p, VertexKind kind, bool* created = nullptr);
+
+  // --- segments ---------------------------------------------------------------------------------
+  static void insert_segment_pieces(Tr& tr, VertexId a, VertexId b, SegmentId s, BuildReport* report);
+};
+
+// Deterministic xorshift for the stochastic walk.
+inline std::uint32_t next_random(std::uint64_t& state) noexcept {
+  state ^= state << 13;
+  state ^= state >> 7;
+  state ^= state << 17;
+  return static_cast<std::uint32_t>(state >> 32);
+}
+
+// Spatial order for batch insertion (spatial_sort.cpp): a permutation of 0 .. points.size() - 1,
+// rounds of a biased randomized insertion order, Hilbert-curve order inside each round.
+std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::uint64_t seed);
+
+}  // namespace gq

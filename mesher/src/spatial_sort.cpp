@@ -1,0 +1,129 @@
+// The insertion order of batch insertion: a biased randomized insertion order (BRIO: Amenta, Choi
+// and Rote 2003) whose rounds are each sorted along a Hilbert curve. The rounds keep the expected
+// work of a random order; the curve keeps consecutive points close, so the walk from the previous
+// insertion is short. Deterministic for a given seed.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "detail/triangulation_impl.hpp"
+
+namespace gq {
+
+namespace {
+
+constexpr int hilbert_order = 16;  // 2^16 cells per axis: 32-bit curve index, round above it
+
+// Index of cell (x, y) along the Hilbert curve of a 2^order x 2^order grid, as a state machine:
+// the state is the transform (complement both coordinates, swap them) the curve applies to the
+// lower levels, and each level reads one bit of x and y and emits two bits of the index. The table is
+// the one of the classic xy2d algorithm: digit (3 rx) ^ ry, then complement when (rx, ry) == (1, 0)
+// and swap when ry == 0.
+struct HilbertTable {
+  std::uint8_t digit[4][4];  // [state][2 bx + by]
+  std::uint8_t next[4][4];
+  constexpr HilbertTable() : digit(), next() {
+    for (unsigned state = 0; state < 4; ++state) {
+      const unsigned comp = state & 1u, swap = state >> 1;
+      for (unsigned q = 0; q < 4; ++q) {
+        const unsigned bx = (q >> 1) ^ comp, by = (q & 1u) ^ comp;
+        const unsigned rx = swap ? by : bx, ry = swap ? bx : by;
+        digit[state][q] = static_cast<std::uint8_t>((3u * rx) ^ ry);
+        unsigned c = comp, sw = swap;
+        if (ry == 0) {
+          if (rx == 1) c ^= 1u;
+          sw ^= 1u;
+        }
+        next[state][q] = static_cast<std::uint8_t>(c | (sw << 1));
+      }
+    }
+  }
+};
+constexpr HilbertTable hilbert_table;
+
+std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y) {
+  std::uint64_t d = 0;
+  unsigned state = 0;
+  for (int level = hilbert_order - 1; level >= 0; --level) {
+    const unsigned q = (((x >> level) & 1u) << 1) | ((y >> level) & 1u);
+    d = (d << 2) | hilbert_table.digit[state][q];
+    state = hilbert_table.next[state][q];
+  }
+  return d;
+}
+
+// Cell coordinate of v in [lo, hi] (finite): 0 .. 2^order - 1, without overflow for any doubles.
+std::uint32_t cell(double v, double lo, double half_width) {
+  if (!(half_width > 0.0)) return 0;
+  const double f = (v / 2 - lo / 2) / half_width;  // in [0, 2]
+  const double c = std::floor(f * 0.5 * static_cast<double>((1u << hilbert_order) - 1));
+  if (!(c > 0.0)) return 0;
+  const double top = static_cast<double>((1u << hilbert_order) - 1);
+  return static_cast<std::uint32_t>(std::min(c, top));
+}
+
+// Sorts (key, value) pairs by key (keys below 2^48), stably, by three 16-bit radix passes (a pass
+// whose digit is the same for every key is skipped).
+void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& values) {
+  const std::size_t n = keys.size();
+  std::vector<std::uint64_t> k2(n);
+  std::vector<std::uint32_t> v2(n);
+  std::vector<std::uint32_t> count(1u << 16);
+  for (int pass = 0; pass < 3; ++pass) {
+    const int shift = 16 * pass;
+    std::fill(count.begin(), count.end(), 0u);
+    for (std::size_t i = 0; i < n; ++i) ++count[(keys[i] >> shift) & 0xffff];
+    if (count[(keys[0] >> shift) & 0xffff] == n) continue;
+    std::uint32_t sum = 0;
+    for (auto& c : count) {
+      const std::uint32_t here = c;
+      c = sum;
+      sum += here;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t slot = count[(keys[i] >> shift) & 0xffff]++;
+      k2[slot] = keys[i];
+      v2[slot] = values[i];
+    }
+    keys.swap(k2);
+    values.swap(v2);
+  }
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::uint64_t seed) {
+  const std::size_t n = points.size();
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  if (n < 2) return order;
+  double lx = points[0].x, hx = lx, ly = points[0].y, hy = ly;
+  for (const Point2& p : points) {
+    lx = std::min(lx, p.x);
+    hx = std::max(hx, p.x);
+    ly = std::min(ly, p.y);
+    hy = std::max(hy, p.y);
+  }
+  // One scale for both axes, so the curve follows the points' shape.
+  const double half_width = std::max(hx / 2 - lx / 2, hy / 2 - ly / 2);
+  // BRIO rounds: each point draws its round independently, the last round with probability 1/2,
+  // the one before with 1/4, and so on (the first 64-odd points form round 0), from a fixed-seed
+  // generator; inside a round, Hilbert order. Sequential over the input, so no cache misses here.
+  const int rounds = std::max(1, static_cast<int>(std::bit_width(n)) - 6);
+  std::vector<std::uint64_t> keys(n);
+  std::uint64_t state = seed | 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t r = next_random(state) | 1u;  // never 0: countr_zero <= 31
+    const int from_last = std::countr_zero(r);
+    const auto round = static_cast<std::uint64_t>(std::max(0, rounds - 1 - from_last));
+    const Point2& p = points[i];
+    keys[i] = (round << (2 * hilbert_order)) | hilbert_index(cell(p.x, lx, half_width), cell(p.y, ly, half_width));
+  }
+  radix_sort(keys, order);
+  return order;
+}
+
+}  // namespace gq
