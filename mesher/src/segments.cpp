@@ -15,9 +15,11 @@
 #include <gq/mesher/triangulation.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <deque>
 #include <set>
 #include <string>
+#include <unordered_map>
 
 #include "detail/triangulation_impl.hpp"
 
@@ -48,6 +50,7 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
   std::deque<std::pair<VertexId, VertexId>> queue;
   std::vector<std::pair<VertexId, VertexId>> created;
   std::vector<CornerId> legal;
+  std::set<SegmentId> touched{s0};
 
   while (!work.empty()) {
     if (++guard > limit)
@@ -56,6 +59,9 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     work.pop_back();
     const VertexId a = piece.a, b = piece.b;
     const SegmentId s = piece.s;
+#ifdef GQ_DEBUG_SEGMENTS
+    std::fprintf(stderr, "piece %u -> %u (segment %u)\n", a, b, s);
+#endif
     if (a == b) continue;
     const Point2& pa = tr.points_[a];
     const Point2& pb = tr.points_[b];
@@ -156,6 +162,9 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
         report->max_crossing_rounding = std::max(report->max_crossing_rounding, cp->error);
       }
       const VertexId v = insert_point(tr, cp->point, VertexKind::crossing);
+#ifdef GQ_DEBUG_SEGMENTS
+      std::fprintf(stderr, "  crosses %u-%u: vertex %u\n", x, y, v);
+#endif
       if (v != x && v != y) {
         CornerId e = tr.find_edge(x, y);
         if (e == no_index) e = tr.find_edge(y, x);
@@ -169,6 +178,7 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
           for (const SegmentId t : segs) {
             work.push_back({v, y, t});
             work.push_back({x, v, t});
+            touched.insert(t);
           }
         }
       }
@@ -212,6 +222,53 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     legalize(tr, legal);
     if (end != b) work.push_back({end, b, s});
   }
+  // Rerouting through rounded crossing points can leave a segment's labelled edges with a detour
+  // that doubles back (a -> v -> w -> v -> b). Keep one simple path per segment.
+  for (const SegmentId t : touched) simplify_chain(tr, t);
+}
+
+void Impl::simplify_chain(Tr& tr, SegmentId s) {
+  const auto [a, b] = tr.segment_ends_[s];
+  if (a == no_index) return;
+  auto carries = [&](CornerId e) {
+    if (!tr.is_constrained(e)) return false;
+    const auto& segs = tr.labels_[tr.edge_label_[e]];
+    return std::binary_search(segs.begin(), segs.end(), s);
+  };
+  // Breadth-first search from a over the edges carrying s.
+  std::unordered_map<VertexId, VertexId> parent{{a, a}};
+  std::vector<VertexId> queue{a};
+  std::vector<std::pair<VertexId, VertexId>> edges;  // every edge carrying s, once
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const VertexId u = queue[head];
+    const CornerId start = tr.vertex_corner_[u];
+    CornerId c = start;
+    do {
+      const VertexId x = tr.tv_[next(c)];
+      if (x != infinite_vertex && carries(prev(c))) {
+        if (u < x || parent.count(x) == 0) edges.emplace_back(u, x);
+        if (parent.emplace(x, u).second) queue.push_back(x);
+      }
+      c = next(tr.opp_[next(c)]);
+    } while (c != start);
+  }
+  if (parent.count(b) == 0) return;  // validate() reports a broken chain
+  std::set<std::pair<VertexId, VertexId>> keep;
+  for (VertexId v = b; v != a; v = parent[v]) keep.insert({std::min(v, parent[v]), std::max(v, parent[v])});
+  std::vector<CornerId> legal;
+  for (const auto& [u, x] : edges) {
+    if (keep.count({std::min(u, x), std::max(u, x)}) != 0) continue;
+    const CornerId e = tr.find_edge(u, x);
+    if (e == no_index || !carries(e)) continue;
+    auto& segs = tr.labels_[tr.edge_label_[e]];
+    segs.erase(std::find(segs.begin(), segs.end(), s));
+    if (segs.empty()) {
+      clear_edge_label(tr, e);
+      legal.push_back(e);
+      legal.push_back(tr.opp_[e]);
+    }
+  }
+  legalize(tr, legal);
 }
 
 bool Triangulation::insert_segment(VertexId a, VertexId b, SegmentId segment, BuildReport* report) {

@@ -89,6 +89,8 @@ struct TriangulationImpl {
 
   // --- segments ---------------------------------------------------------------------------------
   static void insert_segment_pieces(Tr& tr, VertexId a, VertexId b, SegmentId s, BuildReport* report);
+  // Leaves exactly one simple path of edges carrying s from its first endpoint to its second.
+  static void simplify_chain(Tr& tr, SegmentId s);
 };
 
 // Deterministic xorshift for the stochastic walk.
