@@ -15,6 +15,7 @@
 #include <gq/mesher/triangulation.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <set>
@@ -144,17 +145,13 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     }
 
     if (crossing) {
-      // Segment s crosses the constrained edge x - y. Compute the crossing from the input segments
-      // themselves when they cross properly (so every crossing vertex is within rounding of both input
-      // segments), else from the two pieces.
+      // The piece a -> b crosses the constrained edge x - y: insert their crossing point, rounded.
+      // (Computed from the two pieces, not from the input segments: a crossing of the input segments
+      // can round onto a vertex the pieces have already passed, and rerouting through it then goes
+      // back and forth between nearly concurrent segments without end.)
       const VertexId x = tr.tv_[next(c)], y = tr.tv_[prev(c)];
       const std::vector<SegmentId> others = tr.labels_[tr.edge_label_[c]];
       std::optional<Approx2> cp;
-      const auto& es = tr.segment_ends_[s];
-      const auto& et = tr.segment_ends_[others.front()];
-      if (classify(Segment2{tr.points_[es[0]], tr.points_[es[1]]}, Segment2{tr.points_[et[0]], tr.points_[et[1]]})
-              .relation == SegmentRelation::proper_crossing)
-        cp = crossing_point(tr.points_[es[0]], tr.points_[es[1]], tr.points_[et[0]], tr.points_[et[1]]);
       if (!cp) cp = crossing_point(pa, pb, tr.points_[x], tr.points_[y]);
       if (!cp) throw Error("insert_segment: crossing without a crossing point (internal error)");
       if (report != nullptr) {
@@ -381,6 +378,19 @@ Triangulation Triangulation::build(std::span<const Point2> points, std::span<con
       warn("segment " + std::to_string(i) + " repeats an earlier segment: both share one chain");
     }
     tr.insert_segment(a, b, static_cast<SegmentId>(i), &rep);
+  }
+  // How far the chains stray from their segments: the rounding of crossing points, compounded where a
+  // piece that was already rerouted is crossed again.
+  for (const SegmentId s : tr.segment_ids()) {
+    const auto [a, b] = tr.segment_ends_[s];
+    const Point2 pa = tr.points_[a], pb = tr.points_[b];
+    const Vector2 ab = pb - pa;
+    const double len = length(ab);
+    for (const VertexId v : tr.segment_chain(s)) {
+      if (tr.kinds_[v] == VertexKind::input) continue;
+      const double dist = std::fabs(cross(ab, tr.points_[v] - pa)) / len;
+      rep.max_chain_deviation = std::max(rep.max_chain_deviation, dist);
+    }
   }
   const std::size_t total = rep.duplicate_vertices + rep.zero_length_segments + rep.duplicate_segments;
   if (total > rep.warnings.size() && rep.warnings.size() == max_warnings)

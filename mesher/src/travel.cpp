@@ -86,13 +86,19 @@ TravelResult Triangulation::travel(VertexId s0, const Point2& d) const {
       continue;
     }
     if (exit == no_index) {
-      // No real wedge holds d: s is on the hull and d outside it; report the hull (ghost) side.
+      // No real wedge holds d: s is on the hull and d outside it, beyond one of the two hull edges
+      // at s. Report that edge (from the inside): in the ghost triangle at s, the corner at infinity
+      // faces the hull edge, and its opposite corner is in the real triangle.
       const CornerId start = vertex_corner_[s];
       CornerId c = start;
       do {
-        if (tv_[c] == infinite_vertex || tv_[next(c)] == infinite_vertex || tv_[prev(c)] == infinite_vertex) {
-          if (is_real(Impl::tri(opp_[c]))) {
-            result.corner = opp_[c];
+        for (CornerId k = 3 * Impl::tri(c); k < 3 * Impl::tri(c) + 3; ++k) {
+          if (tv_[k] != infinite_vertex) continue;
+          const CornerId inner = opp_[k];
+          const Point2& x = points_[tv_[next(inner)]];
+          const Point2& y = points_[tv_[prev(inner)]];
+          if (orientation(x, y, d) == Sign::negative) {
+            result.corner = inner;
             return result;
           }
         }

@@ -77,8 +77,13 @@ struct BuildReport {
   std::size_t overlapping_segments = 0;    ///< collinear overlaps (the shared part is one chain)
   std::size_t crossings = 0;               ///< crossing points inserted
   /// The largest distance from a crossing vertex to the exact crossing point of the two segment
-  /// pieces it was computed from (half an ulp per coordinate at most: the rounding).
+  /// pieces it was computed from (at most half an ulp per coordinate: the rounding).
   double max_crossing_rounding = 0.0;
+  /// The largest distance from a vertex the triangulation constructed on a segment's chain (a
+  /// crossing or split point) to that input segment's line (computed in doubles). A crossing vertex
+  /// is the rounded crossing of the two pieces it joins; a piece already rerouted through such a
+  /// vertex can be crossed again, so the roundings can add up along a chain: this is the figure.
+  double max_chain_deviation = 0.0;
   std::vector<std::string> warnings;       ///< one line per dropped or merged item
 };
 
