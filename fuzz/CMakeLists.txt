@@ -1,5 +1,6 @@
 # Fuzz targets: one per predicate, and one for the kernel's predicates and constructions, each
-# differential against the exact oracles of tests/support.
+# differential against the exact oracles of tests/support; and one for the Triangle-format readers of
+# the tools (fuzz_poly_reader, built when the tools are: it needs gq_io).
 #
 # Each target builds two ways:
 #   fuzz_<name>_replay  always, with any compiler: replay_main.cpp runs the target over files and
@@ -9,8 +10,13 @@
 #                       predicates so that libFuzzer sees their branches. fuzz/campaign runs these.
 
 set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere fuzz_kernel)
-# The library each target exercises (the kernel target needs the kernel, which brings the predicates).
+if(TARGET gq_io)
+  list(APPEND GQ_FUZZ_TARGETS fuzz_poly_reader)
+endif()
+# The library each target exercises (the kernel target needs the kernel, which brings the predicates;
+# the reader target needs gq_io, which brings the kernel).
 set(GQ_FUZZ_LIB_fuzz_kernel kernel)
+set(GQ_FUZZ_LIB_fuzz_poly_reader io)
 
 # The oracle: tests/CMakeLists.txt defines gq_test_support when the tests are on; otherwise the same
 # include directory and GMP's C++ interface are attached directly.
@@ -30,6 +36,8 @@ foreach(target IN LISTS GQ_FUZZ_TARGETS)
   add_executable(${target}_replay ${target}.cpp replay_main.cpp)
   if(GQ_FUZZ_LIB_${target} STREQUAL "kernel")
     target_link_libraries(${target}_replay PRIVATE gq::kernel)
+  elseif(GQ_FUZZ_LIB_${target} STREQUAL "io")
+    target_link_libraries(${target}_replay PRIVATE gq::io)
   else()
     target_link_libraries(${target}_replay PRIVATE gq::predicates)
   endif()
@@ -68,8 +76,9 @@ endif()
 set(GQ_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
 # A library again, from the same sources and with the same settings, plus coverage instrumentation
-# and the sanitizers, so that libFuzzer sees its branches: gq_fuzz_predicates from gq_predicates and
-# gq_fuzz_kernel from gq_kernel (linked with gq_fuzz_predicates instead of gq_predicates).
+# and the sanitizers, so that libFuzzer sees its branches: gq_fuzz_predicates from gq_predicates,
+# gq_fuzz_kernel from gq_kernel (linked with gq_fuzz_predicates instead of gq_predicates) and gq_fuzz_io
+# from gq_io (linked with gq_fuzz_kernel instead of gq_kernel).
 function(gq_fuzz_instrumented_copy original copy)
   get_target_property(dir ${original} SOURCE_DIR)
   get_target_property(sources ${original} SOURCES)
@@ -88,6 +97,7 @@ function(gq_fuzz_instrumented_copy original copy)
   get_target_property(links ${original} LINK_LIBRARIES)
   if(links)
     list(TRANSFORM links REPLACE "^gq::predicates$" gq_fuzz_predicates)
+    list(TRANSFORM links REPLACE "^gq::kernel$" gq_fuzz_kernel)
     target_link_libraries(${copy} PUBLIC ${links})
   endif()
   get_target_property(interface_includes ${original} INTERFACE_INCLUDE_DIRECTORIES)
@@ -98,11 +108,17 @@ function(gq_fuzz_instrumented_copy original copy)
 endfunction()
 gq_fuzz_instrumented_copy(gq_predicates gq_fuzz_predicates)
 gq_fuzz_instrumented_copy(gq_kernel gq_fuzz_kernel)
+if(TARGET gq_io)
+  find_package(Threads REQUIRED)  # gq_io links Threads::Threads, an imported target local to each directory
+  gq_fuzz_instrumented_copy(gq_io gq_fuzz_io)
+endif()
 
 foreach(target IN LISTS GQ_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
   if(GQ_FUZZ_LIB_${target} STREQUAL "kernel")
     target_link_libraries(${target} PRIVATE gq_fuzz_kernel)
+  elseif(GQ_FUZZ_LIB_${target} STREQUAL "io")
+    target_link_libraries(${target} PRIVATE gq_fuzz_io)
   else()
     target_link_libraries(${target} PRIVATE gq_fuzz_predicates)
   endif()

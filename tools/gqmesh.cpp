@@ -1,8 +1,8 @@
 // gqmesh: the command-line face of the library.
 //
-// Today it offers the exact predicates (`gqmesh predicates FILE`); the Triangle-compatible meshing
-// switches arrive with the mesher. Errors from the library (gq::Error) become one message on stderr
-// and a non-zero exit status.
+// Triangle's command line for triangulating points and planar straight-line graphs
+// (`gqmesh -p box.poly`, triangulate.cpp), and the exact predicates (`gqmesh predicates FILE`).
+// Errors from the library (gq::Error) become one message on stderr and a non-zero exit status.
 #include <gq/kernel/error.hpp>
 #include <gq/mesher/version.hpp>
 
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "predicate_cases.hpp"
+#include "triangulate.hpp"
 
 namespace {
 
@@ -25,7 +26,8 @@ void print_help(std::ostream& out) {
   out << "gqmesh " << gq::version() << ": exact geometric predicates and guaranteed-quality meshing\n"
          "\n"
          "Usage:\n"
-         "  gqmesh predicates FILE   evaluate the predicate cases in FILE and print their exact signs\n"
+      << gq::tools::triangulate_help()
+      << "  gqmesh predicates FILE   evaluate the predicate cases in FILE and print their exact signs\n"
          "  gqmesh --version         print the version\n"
          "  gqmesh --help            print this help\n"
          "\n"
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
       }
       return run_predicates(std::string(args[1]));
     }
+    if (gq::tools::is_triangulate_command(args)) return gq::tools::run_triangulate(args);
     std::cerr << "gqmesh: unknown command or option '" << args[0] << "' (see gqmesh --help)\n";
     return exit_usage;
   } catch (const gq::Error& e) {

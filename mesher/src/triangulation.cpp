@@ -112,10 +112,7 @@ void Impl::add_segment_to_edge(Tr& tr, CornerId c, SegmentId s, BuildReport* rep
 // ---------------------------------------------------------------------------------------------
 // Geometric tests with ghosts
 
-bool Impl::in_circle(const Tr& tr, TriangleId t, const Point2& p) {
-  const VertexId a = tr.tv_[3 * t], b = tr.tv_[3 * t + 1], c = tr.tv_[3 * t + 2];
-  if (a != infinite_vertex && b != infinite_vertex && c != infinite_vertex)
-    return incircle(tr.points_[a], tr.points_[b], tr.points_[c], p) == Sign::positive;
+bool Impl::in_ghost_circle(const Tr& tr, VertexId a, VertexId b, VertexId c, const Point2& p) {
   // Ghost (u, w, infinite) in counterclockwise order: its circle is the open half-plane left of
   // u -> w together with the open segment uw.
   VertexId u, w;

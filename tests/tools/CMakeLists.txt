@@ -77,3 +77,71 @@ foreach(suite hard_cases_file predicate_case_reader case_signs)
   add_test(NAME tools.${suite} COMMAND test_tools --run_test=${suite} --log_level=message)
   set_tests_properties(tools.${suite} PROPERTIES LABELS "unit;tools" TIMEOUT 300)
 endforeach()
+
+add_subdirectory(io)
+
+# Meshing from files: gq_mesh_test(<name> EXIT <status> INPUTS <file>... ARGS <arg>... [EXPECT <file>...]
+#   [ABSENT <file>...] [STDERR <regex>] [STDOUT <regex>] [FILE_MATCHES <file>=<regex>] [TWICE])
+set(run_mesh ${CMAKE_CURRENT_SOURCE_DIR}/run_mesh.cmake)
+set(mesh_inputs ${inputs}/mesh)
+function(gq_mesh_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "TWICE" "EXIT;STDERR;STDOUT;FILE_MATCHES" "INPUTS;ARGS;EXPECT;ABSENT")
+  list(TRANSFORM arg_INPUTS PREPEND "${mesh_inputs}/")
+  string(REPLACE ";" "|" inputs_arg "${arg_INPUTS}")
+  string(REPLACE ";" "|" args "${arg_ARGS}")
+  string(REPLACE ";" "|" expect "${arg_EXPECT}")
+  string(REPLACE ";" "|" absent "${arg_ABSENT}")
+  set(defs "-DEXE=$<TARGET_FILE:gqmesh>" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/mesh/${name}" "-DINPUTS=${inputs_arg}"
+           "-DARGS=${args}" "-DEXPECT_EXIT=${arg_EXIT}" "-DEXPECT_FILES=${expect}" "-DNO_FILES=${absent}")
+  foreach(opt STDERR STDOUT)
+    if(DEFINED arg_${opt})
+      list(APPEND defs "-D${opt}_MATCHES=${arg_${opt}}")
+    endif()
+  endforeach()
+  if(DEFINED arg_FILE_MATCHES)
+    list(APPEND defs "-DFILE_MATCHES=${arg_FILE_MATCHES}")
+  endif()
+  if(arg_TWICE)
+    list(APPEND defs "-DTWICE=ON")
+  endif()
+  add_test(NAME tools.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${run_mesh})
+  set_tests_properties(tools.${name} PROPERTIES LABELS "unit;tools;cli" TIMEOUT 120)
+endfunction()
+
+gq_mesh_test(mesh_poly_with_hole_writes_triangle_files EXIT 0 INPUTS square_with_hole.poly
+             ARGS -pQ --check square_with_hole.poly
+             EXPECT square_with_hole.1.node square_with_hole.1.ele square_with_hole.1.poly TWICE
+             FILE_MATCHES "square_with_hole.1.ele=^8 3 0\n")
+gq_mesh_test(mesh_poly_extension_implies_p EXIT 0 INPUTS square_with_hole.poly ARGS -Q square_with_hole.poly
+             EXPECT square_with_hole.1.poly)
+gq_mesh_test(mesh_node_triangulates_points_and_keeps_duplicates EXIT 0 INPUTS points.node
+             ARGS -Qen --check points
+             EXPECT points.1.node points.1.ele points.1.edge points.1.neigh ABSENT points.1.poly TWICE
+             FILE_MATCHES "points.1.node=^12 2 1 1\n1 0 0 10 [01]\n")
+gq_mesh_test(mesh_zero_based_and_no_iteration_number EXIT 0 INPUTS points.node ARGS -QzI -N points.node
+             EXPECT points.ele ABSENT points.1.ele FILE_MATCHES "points.ele=\n0 ")
+gq_mesh_test(mesh_crossing_segments_are_split EXIT 0 INPUTS crossing.poly ARGS -pcV --check crossing.poly
+             EXPECT crossing.1.node crossing.1.ele crossing.1.poly STDOUT "Segment crossings inserted: 1"
+             FILE_MATCHES "crossing.1.node=^7 2 0 1\n")
+gq_mesh_test(mesh_poly_with_zero_vertices_reads_the_node_file EXIT 0 INPUTS zero_vertices.poly zero_vertices.node
+             ARGS -pQ zero_vertices.poly EXPECT zero_vertices.1.ele FILE_MATCHES "zero_vertices.1.ele=^1 3 0\n")
+gq_mesh_test(mesh_other_formats EXIT 0 INPUTS square_with_hole.poly
+             ARGS -pQ --svg @DIR@/m.svg --vtk @DIR@/m.vtk --msh @DIR@/m.msh --obj @DIR@/m.obj square_with_hole.poly
+             EXPECT m.svg m.vtk m.msh m.obj)
+gq_mesh_test(mesh_collinear_points_give_no_triangle EXIT 0 INPUTS collinear.node ARGS -Q collinear.node
+             EXPECT collinear.1.node collinear.1.ele STDERR "collinear" FILE_MATCHES "collinear.1.ele=^0 3 0\n")
+# Bad input: exit 1, the file and line named, no output left behind.
+gq_mesh_test(mesh_rejects_a_nan_coordinate EXIT 1 INPUTS nan_coordinate.node ARGS nan_coordinate.node
+             STDERR "nan_coordinate[.]node:3:" ABSENT nan_coordinate.1.node nan_coordinate.1.ele)
+gq_mesh_test(mesh_rejects_a_truncated_file EXIT 1 INPUTS truncated.node ARGS truncated.node
+             STDERR "truncated[.]node" ABSENT truncated.1.node truncated.1.ele)
+gq_mesh_test(mesh_rejects_a_malformed_number EXIT 1 INPUTS malformed.node ARGS malformed.node
+             STDERR "malformed[.]node:3:" ABSENT malformed.1.node)
+gq_mesh_test(mesh_rejects_an_index_out_of_range EXIT 1 INPUTS bad_index.poly ARGS -p bad_index.poly
+             STDERR "bad_index[.]poly:7:" ABSENT bad_index.1.node bad_index.1.ele)
+gq_mesh_test(mesh_rejects_an_empty_file EXIT 1 INPUTS empty.node ARGS empty.node STDERR "empty[.]node"
+             ABSENT empty.1.node)
+gq_mesh_test(mesh_rejects_a_missing_file EXIT 1 INPUTS empty.node ARGS no_such_file.node STDERR "no_such_file[.]node"
+             ABSENT no_such_file.1.node)
+gq_mesh_test(mesh_unsupported_switch_exits_2 EXIT 2 INPUTS points.node ARGS -q30 points.node STDERR "-q"
+             ABSENT points.1.node)

@@ -39,7 +39,13 @@ struct TriangulationImpl {
   // The generalised in-circle test of Bowyer-Watson with ghost triangles: is p strictly inside the
   // circumcircle of triangle t, where the "circle" of a ghost (a, b, infinite) is the open half-plane
   // left of a -> b plus the open segment ab?
-  static bool in_circle(const Tr& tr, TriangleId t, const Point2& p);
+  static bool in_circle(const Tr& tr, TriangleId t, const Point2& p) {
+    const VertexId a = tr.tv_[3 * t], b = tr.tv_[3 * t + 1], c = tr.tv_[3 * t + 2];
+    if (a != infinite_vertex && b != infinite_vertex && c != infinite_vertex) [[likely]]
+      return incircle(tr.points_[a], tr.points_[b], tr.points_[c], p) == Sign::positive;
+    return in_ghost_circle(tr, a, b, c, p);
+  }
+  static bool in_ghost_circle(const Tr& tr, VertexId a, VertexId b, VertexId c, const Point2& p);
   // The same for the vertex opposite the edge facing corner c: is vertex(opp[c]) inside the circle
   // of c's triangle? (Lawson's test; false when the opposite vertex is infinite.)
   static bool edge_is_illegal(const Tr& tr, CornerId c);

@@ -1,0 +1,435 @@
+// `gqmesh [-switches] FILE`: Triangle's command line over gq::Triangulation.
+//
+// Reads FILE.node (points) or, with -p or a .poly name, FILE.poly (a planar straight-line graph),
+// builds the constrained Delaunay triangulation, removes holes and the outside (Triangle's rules,
+// mesher/domain.hpp) and writes Triangle's output files FILE.1.node, FILE.1.ele (and .poly, .edge,
+// .neigh where Triangle would), plus SVG, VTK, Gmsh and OBJ on request. Every output file is written
+// atomically; on an error the files of this run are removed again.
+#include "triangulate.hpp"
+
+#include <gq/io/files.hpp>
+#include <gq/io/mesh_data.hpp>
+#include <gq/io/triangle_format.hpp>
+#include <gq/io/writers.hpp>
+#include <gq/kernel/error.hpp>
+#include <gq/mesher/domain.hpp>
+#include <gq/mesher/triangulation.hpp>
+#include <gq/mesher/validate.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <unordered_map>
+
+namespace gq::tools {
+
+namespace {
+
+struct Switches {
+  bool poly = false;         // -p
+  bool convex_hull = false;  // -c
+  bool zero_based = false;   // -z
+  bool quiet = false;        // -Q
+  bool verbose = false;      // -V
+  bool no_iteration = false; // -I
+  bool edges = false;        // -e
+  bool neighbors = false;    // -n
+  bool regional = false;     // -A
+  bool no_markers = false;   // -B
+  bool no_poly = false;      // -P
+  bool no_node = false;      // -N
+  bool no_ele = false;       // -E
+  bool check = false;        // --check
+  bool stats = false;        // --stats
+  std::string svg, vtk, msh, obj;
+  std::string input;
+  std::string command_line;
+};
+
+constexpr const char* supported_letters = "pczQVIenABPNE";
+
+bool usage_error(const std::string& message) {
+  std::cerr << "gqmesh: " << message << " (see gqmesh --help)\n";
+  return false;
+}
+
+bool parse(const std::vector<std::string_view>& args, Switches& sw) {
+  sw.command_line = "gqmesh";
+  for (const auto a : args) {
+    sw.command_line += ' ';
+    sw.command_line += a;
+  }
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (a.size() > 2 && a.substr(0, 2) == "--") {
+      const std::string_view name = a.substr(2);
+      auto value = [&](std::string& out) {
+        if (i + 1 >= args.size()) return usage_error("--" + std::string(name) + " needs a FILE");
+        out = std::string(args[++i]);
+        return true;
+      };
+      if (name == "svg") {
+        if (!value(sw.svg)) return false;
+      } else if (name == "vtk") {
+        if (!value(sw.vtk)) return false;
+      } else if (name == "msh") {
+        if (!value(sw.msh)) return false;
+      } else if (name == "obj") {
+        if (!value(sw.obj)) return false;
+      } else if (name == "check") {
+        sw.check = true;
+      } else if (name == "stats") {
+        sw.stats = true;
+      } else {
+        return usage_error("unknown option '" + std::string(a) + "'");
+      }
+      continue;
+    }
+    if (a.size() > 1 && a[0] == '-') {
+      for (const char ch : a.substr(1)) {
+        switch (ch) {
+          case 'p': sw.poly = true; break;
+          case 'c': sw.convex_hull = true; break;
+          case 'z': sw.zero_based = true; break;
+          case 'Q': sw.quiet = true; break;
+          case 'V': sw.verbose = true; break;
+          case 'I': sw.no_iteration = true; break;
+          case 'e': sw.edges = true; break;
+          case 'n': sw.neighbors = true; break;
+          case 'A': sw.regional = true; break;
+          case 'B': sw.no_markers = true; break;
+          case 'P': sw.no_poly = true; break;
+          case 'N': sw.no_node = true; break;
+          case 'E': sw.no_ele = true; break;
+          case 'q': case 'a': case 'u': case 'r': case 'Y': case 'S': case 'D': case 'o': case 'v':
+          case 'g': case 'i': case 'F': case 'l': case 's': case 'C': case 'j': case 'X': case 'O': case 'L':
+          case 'w': case 'W': case 'T':
+            return usage_error(std::string("switch -") + ch +
+                               " is Triangle's but not supported yet (quality meshing arrives with Algorithm A); "
+                               "supported: -" + supported_letters);
+          default:
+            if ((ch >= '0' && ch <= '9') || ch == '.') {
+              return usage_error(std::string("a number in '") + std::string(a) +
+                                 "' belongs to a switch (-q, -a) that is not supported yet");
+            }
+            return usage_error(std::string("unknown switch -") + ch);
+        }
+      }
+      continue;
+    }
+    if (!sw.input.empty()) return usage_error("more than one input file ('" + sw.input + "', '" + std::string(a) + "')");
+    sw.input = std::string(a);
+  }
+  if (sw.input.empty()) return usage_error("no input file");
+  return true;
+}
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// FILE.1 from FILE, FILE.N+1 from FILE.N (Triangle's iteration numbers), or FILE itself with -I.
+std::string output_base(const std::string& base, bool no_iteration) {
+  if (no_iteration) return base;
+  const std::size_t dot = base.rfind('.');
+  const std::size_t slash = base.find_last_of('/');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash) && dot + 1 < base.size() &&
+      std::all_of(base.begin() + static_cast<std::ptrdiff_t>(dot) + 1, base.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    const std::string digits = base.substr(dot + 1);
+    if (digits.size() < 9) return base.substr(0, dot + 1) + std::to_string(std::stoi(digits) + 1);
+  }
+  return base + ".1";
+}
+
+// The files this run wrote so far, removed again if a later step fails.
+class OutputFiles {
+ public:
+  ~OutputFiles() {
+    if (committed_) return;
+    for (const auto& p : written_) std::remove(p.c_str());
+  }
+  template <class Write>
+  void write(const std::string& path, Write&& w) {
+    w(path);
+    written_.push_back(path);
+  }
+  void commit() { committed_ = true; }
+  const std::vector<std::string>& paths() const { return written_; }
+
+ private:
+  std::vector<std::string> written_;
+  bool committed_ = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+bool is_triangulate_command(const std::vector<std::string_view>& args) {
+  for (const auto a : args) {
+    if (a.size() > 1 && a[0] == '-' && a[1] != '-') return true;
+    const std::string s(a);
+    if (ends_with(s, ".node") || ends_with(s, ".poly")) return true;
+  }
+  return !args.empty() && args[0].size() > 0 && args[0][0] != '-';
+}
+
+std::string triangulate_help() {
+  return "  gqmesh [-pczQVIenABPNE] [--svg F] [--vtk F] [--msh F] [--obj F] [--check] [--stats] FILE\n"
+         "      triangulate FILE.node (points) or, with -p or a .poly name, FILE.poly (a planar\n"
+         "      straight-line graph: the constrained Delaunay triangulation), as Triangle does,\n"
+         "      writing FILE.1.node and FILE.1.ele (and FILE.1.poly with -p, .edge with -e, .neigh\n"
+         "      with -n). Exact throughout: duplicate vertices are merged, vertices on segments split\n"
+         "      them, crossing segments are split at their crossing point.\n"
+         "    -p  read a .poly file      -c  keep the convex hull (else remove what no segment encloses)\n"
+         "    -z  number from zero        -Q  quiet        -V  statistics       -I  no iteration number\n"
+         "    -e  write .edge             -n  write .neigh -A  regional attributes per triangle\n"
+         "    -B  no boundary markers     -P  no .poly     -N  no .node         -E  no .ele\n"
+         "    --svg/--vtk/--msh/--obj F   also write the mesh as SVG, legacy VTK, Gmsh 4.1 or OBJ\n"
+         "    --check  validate the triangulation exactly (exit 1 if it is not valid)\n"
+         "    --stats  print counts and times\n";
+}
+
+int run_triangulate(const std::vector<std::string_view>& args) {
+  Switches sw;
+  if (!parse(args, sw)) return 2;
+  const auto t_start = std::chrono::steady_clock::now();
+  std::string base = sw.input;
+  if (ends_with(base, ".poly")) {
+    base.resize(base.size() - 5);
+    sw.poly = true;
+  } else if (ends_with(base, ".node")) {
+    base.resize(base.size() - 5);
+  }
+  const std::string in_path = base + (sw.poly ? ".poly" : ".node");
+  auto say = [&](const std::string& line) {
+    if (!sw.quiet) std::cout << line << '\n';
+  };
+  say("Opening " + in_path + ".");
+  io::PlanarInput input = sw.poly ? io::read_poly(in_path) : io::read_node(in_path);
+  const double t_read = seconds_since(t_start);
+
+  // Build.
+  const auto t_build0 = std::chrono::steady_clock::now();
+  std::vector<std::array<std::uint32_t, 2>> segments;
+  segments.reserve(input.segments.size());
+  for (const auto& s : input.segments) segments.push_back({s.a, s.b});
+  BuildReport report;
+  say(sw.poly ? "Constructing constrained Delaunay triangulation." : "Constructing Delaunay triangulation.");
+  Triangulation tr;
+  try {
+    tr = Triangulation::build(input.points, segments, &report);
+  } catch (const InputError& e) {
+    // Name the file and line: the library's errors say "<input>" and the item's index.
+    const std::string item = e.item();
+    std::size_t line = 0;
+    std::string source = input.source;
+    if (item.rfind("vertex ", 0) == 0) {
+      const std::size_t i = std::stoul(item.substr(7));
+      if (i < input.point_lines.size()) line = input.point_lines[i];
+      source = input.points_source;
+    } else if (item.rfind("segment ", 0) == 0) {
+      const std::size_t i = std::stoul(item.substr(8));
+      if (i < input.segment_lines.size()) line = input.segment_lines[i];
+    }
+    const std::string what = e.what();
+    const std::size_t colon = what.rfind(": ");
+    throw InputError(source, line, item, colon == std::string::npos ? what : what.substr(colon + 2));
+  }
+  const double t_build = seconds_since(t_build0);
+  for (const auto& w : report.warnings) std::cerr << "gqmesh: warning: " << in_path << ": " << w << '\n';
+  if (tr.real_triangle_count() == 0)
+    std::cerr << "gqmesh: warning: " << in_path << ": all vertices are collinear (or fewer than three): no triangle\n";
+
+  // Domain.
+  DomainOptions dopt;
+  dopt.convex_hull = sw.convex_hull || !sw.poly;
+  if (sw.poly) {
+    dopt.holes = input.holes;
+    for (const auto& r : input.regions) dopt.regions.push_back({r.point, r.attribute, r.max_area});
+  }
+  const Domain domain = classify_domain(tr, dopt);
+
+  // Output numbering: input vertices keep their numbers (a merged duplicate keeps its line, with the
+  // coordinates of the vertex it was merged into); constructed vertices follow in creation order.
+  const std::size_t n_in = input.points.size();
+  std::vector<std::uint32_t> out_index(tr.vertex_count(), no_index);
+  for (std::size_t i = n_in; i-- > 0;) out_index[tr.input_vertex(i)] = static_cast<std::uint32_t>(i);
+  io::MeshData mesh;
+  mesh.points = std::move(input.points);
+  mesh.attributes_per_point = input.attributes_per_point;
+  mesh.point_attributes = std::move(input.point_attributes);
+  std::vector<VertexId> constructed;
+  for (VertexId v = 0; v < tr.vertex_count(); ++v)
+    if (out_index[v] == no_index && tr.is_live(v)) {
+      out_index[v] = static_cast<std::uint32_t>(mesh.points.size() + constructed.size());
+      constructed.push_back(v);
+    }
+  mesh.points.reserve(mesh.points.size() + constructed.size());
+  for (const VertexId v : constructed) mesh.points.push_back(tr.point(v));
+  // Constructed vertices: attributes interpolated along their first segment.
+  if (mesh.attributes_per_point > 0) {
+    const std::size_t k = mesh.attributes_per_point;
+    mesh.point_attributes.resize(mesh.points.size() * k, 0.0);
+    std::vector<std::pair<std::uint32_t, SegmentId>> on_segment(tr.vertex_count(), {no_index, no_index});
+    for (const SegmentId s : tr.segment_ids())
+      for (const VertexId v : tr.segment_chain(s))
+        if (on_segment[v].second == no_index) on_segment[v] = {0, s};
+    for (const VertexId v : constructed) {
+      const SegmentId s = on_segment[v].second;
+      if (s == no_index) continue;
+      const auto ends = tr.segment_endpoints(s);
+      const Point2 a = tr.point(ends[0]), b = tr.point(ends[1]), p = tr.point(v);
+      const Vector2 ab = b - a;
+      const double len2 = dot(ab, ab);
+      const double f = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+      const std::size_t ia = out_index[ends[0]], ib = out_index[ends[1]], iv = out_index[v];
+      for (std::size_t j = 0; j < k; ++j)
+        mesh.point_attributes[iv * k + j] =
+            (1 - f) * mesh.point_attributes[ia * k + j] + f * mesh.point_attributes[ib * k + j];
+    }
+  }
+
+  // Triangles (kept ones, in slot order).
+  std::vector<std::uint32_t> tri_index(tr.triangle_slots(), no_index);
+  mesh.triangles.reserve(domain.kept);
+  for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
+    if (!domain.is_inside(t)) continue;
+    tri_index[t] = static_cast<std::uint32_t>(mesh.triangles.size());
+    mesh.triangles.push_back({out_index[tr.vertex(3 * t)], out_index[tr.vertex(3 * t + 1)], out_index[tr.vertex(3 * t + 2)]});
+  }
+  if (sw.regional && !dopt.regions.empty()) {
+    mesh.attributes_per_triangle = 1;
+    mesh.triangle_attributes.reserve(mesh.triangles.size());
+    for (TriangleId t = 0; t < tr.triangle_slots(); ++t)
+      if (domain.is_inside(t)) mesh.triangle_attributes.push_back(domain.attribute[t]);
+  }
+  if (sw.neighbors) {
+    mesh.neighbors.reserve(mesh.triangles.size());
+    for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
+      if (!domain.is_inside(t)) continue;
+      std::array<std::int64_t, 3> nb{};
+      for (std::uint32_t i = 0; i < 3; ++i) {
+        const TriangleId u = tr.opposite(3 * t + i) / 3;
+        nb[i] = domain.is_inside(u) ? static_cast<std::int64_t>(tri_index[u]) : -1;
+      }
+      mesh.neighbors.push_back(nb);
+    }
+  }
+
+  // Markers: an input vertex's own marker; else the marker of a segment through it; else 1 on the
+  // boundary of the mesh; else 0. A segment's marker; else 1 on the boundary. (Triangle's rules.)
+  const bool markers = !sw.no_markers;
+  std::vector<int> seg_marker;
+  for (const auto& s : input.segments) seg_marker.push_back(s.marker);
+  auto edge_marker = [&](CornerId c) {
+    int m = 0;
+    for (const SegmentId s : tr.segments_of(c))
+      if (s < seg_marker.size() && seg_marker[s] != 0) {
+        m = seg_marker[s];
+        break;
+      }
+    if (m == 0) {
+      const bool in0 = domain.is_inside(c / 3), in1 = domain.is_inside(tr.opposite(c) / 3);
+      if (in0 != in1) m = 1;
+    }
+    return m;
+  };
+  if (markers) {
+    mesh.has_point_markers = true;
+    mesh.point_markers.assign(mesh.points.size(), 0);
+    if (input.has_point_markers)
+      std::copy(input.point_markers.begin(), input.point_markers.end(), mesh.point_markers.begin());
+    std::vector<int> derived(mesh.points.size(), 0);
+    for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
+      if (!domain.is_inside(t)) continue;
+      for (CornerId c = 3 * t; c < 3 * t + 3; ++c) {
+        if (!tr.is_constrained(c) && domain.is_inside(tr.opposite(c) / 3)) continue;
+        const int m = edge_marker(c);
+        if (m == 0) continue;
+        for (const VertexId v : {tr.vertex(Triangulation::next(c)), tr.vertex(Triangulation::prev(c))}) {
+          int& d = derived[out_index[v]];
+          if (d == 0 || (d == 1 && m != 1)) d = m;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < mesh.points.size(); ++i)
+      if (mesh.point_markers[i] == 0) mesh.point_markers[i] = derived[i];
+  }
+  // Edges and segments.
+  if (sw.edges || (sw.poly && !sw.no_poly)) {
+    for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
+      if (!domain.is_inside(t)) continue;
+      for (CornerId c = 3 * t; c < 3 * t + 3; ++c) {
+        const CornerId o = tr.opposite(c);
+        const bool other_kept = domain.is_inside(o / 3);
+        if (other_kept && o < c) continue;  // once per edge
+        const io::IndexedEdge e{out_index[tr.vertex(Triangulation::next(c))], out_index[tr.vertex(Triangulation::prev(c))],
+                                markers ? edge_marker(c) : 0};
+        if (sw.edges) mesh.edges.push_back(e);
+        if (tr.is_constrained(c)) mesh.segments.push_back(e);
+      }
+    }
+    mesh.has_edge_markers = markers;
+    mesh.has_segment_markers = markers;
+  }
+  if (sw.poly) {
+    mesh.holes = input.holes;
+    mesh.regions = input.regions;
+  }
+
+  const double t_mesh = seconds_since(t_build0);
+  if (sw.check) {
+    const ValidationReport v = validate(tr);
+    if (!v.ok()) throw Error("the triangulation failed validation:\n" + v.summary());
+    say("Checked: the triangulation is valid (exact).");
+  }
+
+  // Write.
+  const auto t_write0 = std::chrono::steady_clock::now();
+  io::WriteOptions wopt;
+  wopt.first_index = sw.zero_based ? 0 : 1;
+  wopt.generated_by = sw.command_line;
+  const std::string out = output_base(base, sw.no_iteration);
+  OutputFiles files;
+  if (!sw.no_node) files.write(out + ".node", [&](const std::string& p) { say("Writing " + p + "."); io::write_node(p, mesh, wopt); });
+  if (!sw.no_ele) files.write(out + ".ele", [&](const std::string& p) { say("Writing " + p + "."); io::write_ele(p, mesh, wopt); });
+  if (sw.poly && !sw.no_poly) files.write(out + ".poly", [&](const std::string& p) { say("Writing " + p + "."); io::write_poly(p, mesh, wopt); });
+  if (sw.edges) files.write(out + ".edge", [&](const std::string& p) { say("Writing " + p + "."); io::write_edge(p, mesh, wopt); });
+  if (sw.neighbors) files.write(out + ".neigh", [&](const std::string& p) { say("Writing " + p + "."); io::write_neigh(p, mesh, wopt); });
+  if (!sw.svg.empty()) files.write(sw.svg, [&](const std::string& p) { say("Writing " + p + "."); io::write_svg(p, mesh); });
+  if (!sw.vtk.empty()) files.write(sw.vtk, [&](const std::string& p) { say("Writing " + p + "."); io::write_vtk(p, mesh); });
+  if (!sw.msh.empty()) files.write(sw.msh, [&](const std::string& p) { say("Writing " + p + "."); io::write_msh(p, mesh); });
+  if (!sw.obj.empty()) files.write(sw.obj, [&](const std::string& p) { say("Writing " + p + "."); io::write_obj(p, mesh, sw.command_line); });
+  files.commit();
+  const double t_write = seconds_since(t_write0);
+
+  if (sw.verbose || sw.stats) {
+    std::cout << "\nStatistics:\n\n"
+              << "  Input vertices: " << n_in << "\n"
+              << "  Input segments: " << input.segments.size() << "\n"
+              << "  Input holes: " << input.holes.size() << "\n\n"
+              << "  Mesh vertices: " << tr.live_vertex_count() << "\n"
+              << "  Mesh triangles: " << mesh.triangles.size() << "\n"
+              << "  Constrained edges: " << mesh.segments.size() << "\n";
+    if (report.duplicate_vertices > 0) std::cout << "  Duplicate vertices merged: " << report.duplicate_vertices << "\n";
+    if (report.zero_length_segments > 0) std::cout << "  Zero-length segments dropped: " << report.zero_length_segments << "\n";
+    if (report.duplicate_segments > 0) std::cout << "  Repeated segments: " << report.duplicate_segments << "\n";
+    if (report.vertices_on_segments > 0) std::cout << "  Vertices on segments (segments split): " << report.vertices_on_segments << "\n";
+    if (report.overlapping_segments > 0) std::cout << "  Edges shared by overlapping segments: " << report.overlapping_segments << "\n";
+    if (report.crossings > 0)
+      std::cout << "  Segment crossings inserted: " << report.crossings << " (largest distance of a constructed vertex from its segment: "
+                << report.max_chain_deviation << ")\n";
+    std::cout << "\n  Read: " << t_read << " s, triangulate: " << t_build << " s, output data: " << (t_mesh - t_build)
+              << " s, write: " << t_write << " s, total: " << seconds_since(t_start) << " s\n";
+  }
+  return 0;
+}
+
+}  // namespace gq::tools
