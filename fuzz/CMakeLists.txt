@@ -1,6 +1,7 @@
 # Fuzz targets: one per predicate, and one for the kernel's predicates and constructions, each
-# differential against the exact oracles of tests/support; and one for the Triangle-format readers of
-# the tools (fuzz_poly_reader, built when the tools are: it needs gq_io).
+# differential against the exact oracles of tests/support; one for the constrained Delaunay
+# triangulation (fuzz_cdt: validate() after every operation); and one for the Triangle-format readers
+# of the tools (fuzz_poly_reader, built when the tools are: it needs gq_io).
 #
 # Each target builds two ways:
 #   fuzz_<name>_replay  always, with any compiler: replay_main.cpp runs the target over files and
@@ -9,13 +10,14 @@
 #                       UndefinedBehaviorSanitizer, linked with a coverage-instrumented copy of the
 #                       predicates so that libFuzzer sees their branches. fuzz/campaign runs these.
 
-set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere fuzz_kernel)
+set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere fuzz_kernel fuzz_cdt)
 if(TARGET gq_io)
   list(APPEND GQ_FUZZ_TARGETS fuzz_poly_reader)
 endif()
 # The library each target exercises (the kernel target needs the kernel, which brings the predicates;
 # the reader target needs gq_io, which brings the kernel).
 set(GQ_FUZZ_LIB_fuzz_kernel kernel)
+set(GQ_FUZZ_LIB_fuzz_cdt mesher)
 set(GQ_FUZZ_LIB_fuzz_poly_reader io)
 
 # The oracle: tests/CMakeLists.txt defines gq_test_support when the tests are on; otherwise the same
@@ -34,10 +36,8 @@ enable_testing()
 
 foreach(target IN LISTS GQ_FUZZ_TARGETS)
   add_executable(${target}_replay ${target}.cpp replay_main.cpp)
-  if(GQ_FUZZ_LIB_${target} STREQUAL "kernel")
-    target_link_libraries(${target}_replay PRIVATE gq::kernel)
-  elseif(GQ_FUZZ_LIB_${target} STREQUAL "io")
-    target_link_libraries(${target}_replay PRIVATE gq::io)
+  if(DEFINED GQ_FUZZ_LIB_${target})
+    target_link_libraries(${target}_replay PRIVATE gq::${GQ_FUZZ_LIB_${target}})
   else()
     target_link_libraries(${target}_replay PRIVATE gq::predicates)
   endif()
@@ -98,6 +98,7 @@ function(gq_fuzz_instrumented_copy original copy)
   if(links)
     list(TRANSFORM links REPLACE "^gq::predicates$" gq_fuzz_predicates)
     list(TRANSFORM links REPLACE "^gq::kernel$" gq_fuzz_kernel)
+    list(TRANSFORM links REPLACE "^gq::mesher$" gq_fuzz_mesher)
     target_link_libraries(${copy} PUBLIC ${links})
   endif()
   get_target_property(interface_includes ${original} INTERFACE_INCLUDE_DIRECTORIES)
@@ -108,6 +109,7 @@ function(gq_fuzz_instrumented_copy original copy)
 endfunction()
 gq_fuzz_instrumented_copy(gq_predicates gq_fuzz_predicates)
 gq_fuzz_instrumented_copy(gq_kernel gq_fuzz_kernel)
+gq_fuzz_instrumented_copy(gq_mesher gq_fuzz_mesher)
 if(TARGET gq_io)
   find_package(Threads REQUIRED)  # gq_io links Threads::Threads, an imported target local to each directory
   gq_fuzz_instrumented_copy(gq_io gq_fuzz_io)
@@ -115,10 +117,8 @@ endif()
 
 foreach(target IN LISTS GQ_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
-  if(GQ_FUZZ_LIB_${target} STREQUAL "kernel")
-    target_link_libraries(${target} PRIVATE gq_fuzz_kernel)
-  elseif(GQ_FUZZ_LIB_${target} STREQUAL "io")
-    target_link_libraries(${target} PRIVATE gq_fuzz_io)
+  if(DEFINED GQ_FUZZ_LIB_${target})
+    target_link_libraries(${target} PRIVATE gq_fuzz_${GQ_FUZZ_LIB_${target}})
   else()
     target_link_libraries(${target} PRIVATE gq_fuzz_predicates)
   endif()
