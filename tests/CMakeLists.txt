@@ -8,6 +8,7 @@ target_link_libraries(gq_test_support INTERFACE GMP::gmpxx)
 
 add_subdirectory(predicates)
 add_subdirectory(kernel)
+add_subdirectory(mesher)
 if(GQ_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

@@ -25,6 +25,8 @@
 #include <string>
 #include <unordered_map>
 
+#include <unistd.h>
+
 namespace gq::tools {
 
 namespace {
@@ -221,10 +223,25 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   segments.reserve(input.segments.size());
   for (const auto& s : input.segments) segments.push_back({s.a, s.b});
   BuildReport report;
+  // The reader has rejected every bad coordinate and index, so nothing below needs the points' line
+  // numbers: release them (8 bytes a point) before the triangulation's memory peak.
+  std::vector<std::size_t>().swap(input.point_lines);
   say(sw.poly ? "Constructing constrained Delaunay triangulation." : "Constructing Delaunay triangulation.");
   Triangulation tr;
+  // A progress bar on stderr for long work, when stderr is a terminal.
+  Budget budget;
+  const bool bar = !sw.quiet && isatty(2) != 0 && input.points.size() + 8 * input.segments.size() > 200000;
+  if (bar) {
+    budget.progress = [](double f) {
+      const int width = 40, done = static_cast<int>(f * width + 0.5);
+      std::fprintf(stderr, "\r  [%.*s%*s] %3d%%", done, "========================================", width - done, "",
+                   static_cast<int>(f * 100 + 0.5));
+      return true;
+    };
+  }
   try {
-    tr = Triangulation::build(input.points, segments, &report);
+    tr = Triangulation::build(input.points, segments, &report, budget);
+    if (bar) std::fprintf(stderr, "\r%60s\r", "");
   } catch (const InputError& e) {
     // Name the file and line: the library's errors say "<input>" and the item's index.
     const std::string item = e.item();
@@ -261,18 +278,22 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   const std::size_t n_in = input.points.size();
   std::vector<std::uint32_t> out_index(tr.vertex_count(), no_index);
   for (std::size_t i = n_in; i-- > 0;) out_index[tr.input_vertex(i)] = static_cast<std::uint32_t>(i);
-  io::MeshData mesh;
-  mesh.points = std::move(input.points);
-  mesh.attributes_per_point = input.attributes_per_point;
-  mesh.point_attributes = std::move(input.point_attributes);
   std::vector<VertexId> constructed;
   for (VertexId v = 0; v < tr.vertex_count(); ++v)
     if (out_index[v] == no_index && tr.is_live(v)) {
-      out_index[v] = static_cast<std::uint32_t>(mesh.points.size() + constructed.size());
+      out_index[v] = static_cast<std::uint32_t>(n_in + constructed.size());
       constructed.push_back(v);
     }
-  mesh.points.reserve(mesh.points.size() + constructed.size());
+  io::MeshData mesh;
+  // The input points again, from the triangulation (the same doubles; a merged duplicate gets the
+  // coordinates of the vertex it was merged into, which are equal): the input's copy is released
+  // first, so that the two never coexist with the mesh data.
+  std::vector<Point2>().swap(input.points);
+  mesh.points.reserve(n_in + constructed.size());
+  for (std::size_t i = 0; i < n_in; ++i) mesh.points.push_back(tr.point(tr.input_vertex(i)));
   for (const VertexId v : constructed) mesh.points.push_back(tr.point(v));
+  mesh.attributes_per_point = input.attributes_per_point;
+  mesh.point_attributes = std::move(input.point_attributes);
   // Constructed vertices: attributes interpolated along their first segment.
   if (mesh.attributes_per_point > 0) {
     const std::size_t k = mesh.attributes_per_point;
@@ -297,11 +318,11 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   }
 
   // Triangles (kept ones, in slot order).
-  std::vector<std::uint32_t> tri_index(tr.triangle_slots(), no_index);
+  std::vector<std::uint32_t> tri_index(sw.neighbors ? tr.triangle_slots() : 0, no_index);
   mesh.triangles.reserve(domain.kept);
   for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
     if (!domain.is_inside(t)) continue;
-    tri_index[t] = static_cast<std::uint32_t>(mesh.triangles.size());
+    if (sw.neighbors) tri_index[t] = static_cast<std::uint32_t>(mesh.triangles.size());
     mesh.triangles.push_back({out_index[tr.vertex(3 * t)], out_index[tr.vertex(3 * t + 1)], out_index[tr.vertex(3 * t + 2)]});
   }
   if (sw.regional && !dopt.regions.empty()) {
@@ -346,7 +367,10 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     mesh.point_markers.assign(mesh.points.size(), 0);
     if (input.has_point_markers)
       std::copy(input.point_markers.begin(), input.point_markers.end(), mesh.point_markers.begin());
-    std::vector<int> derived(mesh.points.size(), 0);
+    // A vertex's own (nonzero) marker stays; otherwise it takes the markers of the boundary and
+    // segment edges at it, a marker other than 1 winning over 1.
+    std::vector<bool> own(mesh.points.size(), false);
+    for (std::size_t i = 0; i < mesh.points.size(); ++i) own[i] = mesh.point_markers[i] != 0;
     for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
       if (!domain.is_inside(t)) continue;
       for (CornerId c = 3 * t; c < 3 * t + 3; ++c) {
@@ -354,13 +378,12 @@ int run_triangulate(const std::vector<std::string_view>& args) {
         const int m = edge_marker(c);
         if (m == 0) continue;
         for (const VertexId v : {tr.vertex(Triangulation::next(c)), tr.vertex(Triangulation::prev(c))}) {
-          int& d = derived[out_index[v]];
-          if (d == 0 || (d == 1 && m != 1)) d = m;
+          const std::uint32_t i = out_index[v];
+          int& d = mesh.point_markers[i];
+          if (!own[i] && (d == 0 || (d == 1 && m != 1))) d = m;
         }
       }
     }
-    for (std::size_t i = 0; i < mesh.points.size(); ++i)
-      if (mesh.point_markers[i] == 0) mesh.point_markers[i] = derived[i];
   }
   // Edges and segments.
   if (sw.edges || (sw.poly && !sw.no_poly)) {

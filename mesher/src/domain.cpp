@@ -30,8 +30,10 @@ Domain classify_domain(const Triangulation& tr, const DomainOptions& options) {
   const std::size_t slots = tr.triangle_slots();
   Domain d;
   d.inside.assign(slots, 0);
-  d.attribute.assign(slots, 0.0);
-  d.max_area.assign(slots, -1.0);
+  if (!options.regions.empty()) {  // 16 bytes per slot: only when there are regions
+    d.attribute.assign(slots, 0.0);
+    d.max_area.assign(slots, -1.0);
+  }
   for (TriangleId t = 0; t < slots; ++t) d.inside[t] = tr.is_real(t) ? 1 : 0;
   std::vector<TriangleId> stack;
   if (!options.convex_hull) {

@@ -1,11 +1,10 @@
 // Delete and Split.
 //
-// Delete removes a free vertex v by lowering its degree with flips until three triangles remain,
-// merging those into one, and restoring the CDT with Lawson's flips from the edges that changed. A
-// spoke v - w can be flipped when its two triangles form a strictly convex quadrilateral; among those
-// the one whose new triangle (the "ear" u, w, x) has no other neighbour of v in its circumcircle is
-// preferred (such an ear is a Delaunay triangle of the star polygon, Devillers 1999), which usually
-// leaves nothing for Lawson's flips to do.
+// Delete removes a free vertex v with its star and fills the star polygon by ear clipping, preferring
+// ears whose circumcircle holds no other polygon vertex (Delaunay triangles of the polygon, Devillers
+// 1999), then restores the CDT with Lawson's flips from the new and the rim edges. (Lowering v's
+// degree by flips instead fails when v lies on a line between two neighbours, as at the centre of a
+// square: no spoke there can be flipped.)
 //
 // Split puts a vertex on a constrained edge at a fraction of its length (or at a given point) and
 // makes both halves carry the edge's segments.
@@ -32,8 +31,12 @@ void Triangulation::remove(VertexId v) {
     --live_vertices_;
     return;
   }
-  // The star of v: corners at v, counterclockwise; refuse hull vertices and constrained spokes.
-  std::vector<CornerId> star;
+  // The star of v, counterclockwise: polygon vertex w[i] and the outer corner across the rim edge
+  // w[i] -> w[i+1] (with that edge's label). Hull vertices and constrained spokes are refused.
+  std::vector<VertexId> w;
+  std::vector<CornerId> outer;
+  std::vector<std::uint32_t> label;
+  std::vector<TriangleId> star;
   {
     const CornerId start = vertex_corner_[v];
     CornerId c = start;
@@ -42,90 +45,100 @@ void Triangulation::remove(VertexId v) {
         throw Error("remove: vertex " + std::to_string(v) + " is on the convex hull");
       if (is_constrained(prev(c)) || is_constrained(next(c)))
         throw Error("remove: vertex " + std::to_string(v) + " is on a constrained edge");
-      star.push_back(c);
+      w.push_back(tv_[next(c)]);
+      outer.push_back(opp_[c]);  // c faces the rim edge vertex(next(c)) -> vertex(prev(c))
+      label.push_back(Impl::has_labels(*this) ? edge_label_[c] : no_index);
+      star.push_back(Impl::tri(c));
       c = next(opp_[next(c)]);
     } while (c != start);
   }
-  std::vector<std::pair<VertexId, VertexId>> changed;  // edges to check afterwards: the star's rim
-  for (const CornerId c : star) changed.emplace_back(tv_[next(c)], tv_[prev(c)]);  // and the diagonals
-  std::size_t spins = 0;
-  while (star.size() > 3) {
-    const std::size_t k = star.size();
-    if (++spins > 4 * k * k + 64) throw Error("remove: degree reduction did not converge (internal error)");
-    // Neighbours in counterclockwise order: w[i] = vertex(next(star[i])).
-    std::vector<VertexId> w(k);
-    for (std::size_t i = 0; i < k; ++i) w[i] = tv_[next(star[i])];
-    std::size_t pick = k, fallback = k;
-    for (std::size_t i = 0; i < k && pick == k; ++i) {
-      const VertexId u = w[(i + k - 1) % k], m = w[i], x = w[(i + 1) % k];
-      if (Impl::orient(*this, u, m, x) != Sign::positive) continue;
-      if (Impl::orient(*this, v, u, x) != Sign::positive) continue;
-      if (fallback == k) fallback = i;
-      if (k > 24) break;  // large stars: any flippable ear, Lawson's flips finish the job
-      bool empty = true;
-      for (std::size_t j = 0; j < k && empty; ++j) {
-        if (j == i || j == (i + 1) % k || j == (i + k - 1) % k) continue;
-        empty = incircle(points_[u], points_[m], points_[x], points_[w[j]]) != Sign::positive;
-      }
-      if (empty) pick = i;
-    }
-    if (pick == k) pick = fallback;
-    if (pick == k) throw Error("remove: no flippable spoke (internal error)");
-    // The spoke v -> w[pick] is the edge facing next(star[pick]) ... in triangle (v, w[pick-1],
-    // w[pick]) it is faced by corner at w[pick-1]: that triangle's corner at v is star[pick - 1].
-    const CornerId before = star[(pick + k - 1) % k];
-    const CornerId spoke = next(before);  // faces w[pick] -> v? vertex(next(spoke)) = w[pick], prev = v
-    const VertexId u = w[(pick + k - 1) % k], x = w[(pick + 1) % k];
-    Impl::flip(*this, spoke);
-    changed.emplace_back(u, x);
-    // Rebuild the star (two corners changed).
-    star.clear();
-    const CornerId start = vertex_corner_[v];
-    CornerId c = start;
-    do {
-      star.push_back(c);
-      c = next(opp_[next(c)]);
-    } while (c != start);
-  }
-  // Three triangles (v, a, b), (v, b, c), (v, c, a): merge into (a, b, c).
-  const CornerId c0 = star[0], c1 = star[1], c2 = star[2];
-  const VertexId a = tv_[next(c0)], b = tv_[next(c1)], c = tv_[next(c2)];
-  // Outer edges: in (v, a, b) the edge a -> b faces the corner at v.
-  const CornerId oab = opp_[c0], obc = opp_[c1], oca = opp_[c2];
-  std::uint32_t lab = no_index, lbc = no_index, lca = no_index;
-  if (Impl::has_labels(*this)) {
-    lab = edge_label_[c0];
-    lbc = edge_label_[c1];
-    lca = edge_label_[c2];
-  }
-  const TriangleId t = Impl::tri(c0);
-  Impl::free_triangle(*this, Impl::tri(c1));
-  Impl::free_triangle(*this, Impl::tri(c2));
-  tv_[3 * t] = tv_[3 * t + 1] = tv_[3 * t + 2] = no_index;
-  --real_triangles_;
-  Impl::set_triangle(*this, t, a, b, c);
-  // Edge a -> b faces c (corner 2), b -> c faces a (corner 0), c -> a faces b (corner 1).
-  Impl::link(*this, 3 * t + 2, oab);
-  Impl::link(*this, 3 * t + 0, obc);
-  Impl::link(*this, 3 * t + 1, oca);
-  if (Impl::has_labels(*this)) {
-    edge_label_[3 * t + 2] = lab;
-    edge_label_[3 * t + 0] = lbc;
-    edge_label_[3 * t + 1] = lca;
-  }
-  vertex_corner_[v] = no_index;
+  for (const TriangleId t : star) Impl::free_triangle(*this, t);
   kinds_[v] = VertexKind::removed;
+  vertex_corner_[v] = no_index;
   --live_vertices_;
-  hint_ = 3 * t;
-  std::vector<CornerId> stack;
-  stack.push_back(3 * t);
-  stack.push_back(3 * t + 1);
-  stack.push_back(3 * t + 2);
-  for (const auto& [p, q] : changed) {
-    const CornerId e = find_edge(p, q);
-    if (e != no_index) stack.push_back(e);
+
+  // Fill the star polygon by ear clipping. The polygon is star-shaped around v, so an ear exists
+  // among its strictly convex corners whose triangle holds no other polygon vertex; an ear whose
+  // circumcircle holds no other polygon vertex is a Delaunay triangle of the polygon (Devillers
+  // 1999) and is preferred. Lawson's flips from the new and rim edges finish the CDT in every case.
+  const std::size_t k0 = w.size();
+  std::vector<std::size_t> nxt(k0), prv(k0);
+  for (std::size_t i = 0; i < k0; ++i) {
+    nxt[i] = (i + 1) % k0;
+    prv[i] = (i + k0 - 1) % k0;
   }
-  Impl::legalize(*this, stack);
+  std::vector<CornerId> edge_outer = outer;  // for polygon edge i -> nxt[i]
+  std::vector<std::uint32_t> edge_label = label;
+  std::vector<CornerId> check;
+  std::size_t remaining = k0, head = 0;
+  auto inside_or_on = [&](VertexId a, VertexId b, VertexId c, VertexId p) {
+    return Impl::orient(*this, a, b, p) != Sign::negative && Impl::orient(*this, b, c, p) != Sign::negative &&
+           Impl::orient(*this, c, a, p) != Sign::negative;
+  };
+  auto make = [&](std::size_t i) {
+    // The ear (w[prv i], w[i], w[nxt i]) as triangle (a, b, c): corner 0 faces b -> c (polygon edge
+    // i), corner 2 faces a -> b (polygon edge prv i), corner 1 faces the new edge c -> a.
+    const std::size_t ip = prv[i], in = nxt[i];
+    const TriangleId t = Impl::new_triangle(*this);
+    if (Impl::has_labels(*this)) Impl::ensure_labels(*this);
+    Impl::set_triangle(*this, t, w[ip], w[i], w[in]);
+    Impl::link(*this, 3 * t + 0, edge_outer[i]);
+    Impl::link(*this, 3 * t + 2, edge_outer[ip]);
+    if (Impl::has_labels(*this)) {
+      edge_label_[3 * t + 0] = edge_label[i];
+      edge_label_[3 * t + 2] = edge_label[ip];
+      edge_label_[3 * t + 1] = no_index;
+    }
+    check.push_back(3 * t + 0);
+    check.push_back(3 * t + 2);
+    edge_outer[ip] = 3 * t + 1;  // the polygon edge ip -> in is now faced from inside by corner 1
+    edge_label[ip] = no_index;
+    nxt[ip] = in;
+    prv[in] = ip;
+    return t;
+  };
+  std::size_t spins = 0;
+  while (remaining > 3) {
+    if (++spins > 4 * k0 * k0 + 16) throw Error("remove: no ear found (internal error)");
+    std::size_t pick = k0, fallback = k0;
+    std::size_t i = head;
+    for (std::size_t step = 0; step < remaining && pick == k0; ++step, i = nxt[i]) {
+      const VertexId a = w[prv[i]], b = w[i], c = w[nxt[i]];
+      if (Impl::orient(*this, a, b, c) != Sign::positive) continue;
+      bool clear = true, empty = true;
+      for (std::size_t j = nxt[nxt[i]]; j != prv[i] && clear; j = nxt[j]) {
+        clear = !inside_or_on(a, b, c, w[j]);
+        if (clear && empty && remaining <= 32)
+          empty = incircle(points_[a], points_[b], points_[c], points_[w[j]]) != Sign::positive;
+      }
+      if (!clear) continue;
+      if (fallback == k0) fallback = i;
+      if (empty && remaining <= 32) pick = i;
+    }
+    if (pick == k0) pick = fallback;
+    if (pick == k0) throw Error("remove: no ear found (internal error)");
+    make(pick);
+    head = prv[pick];
+    --remaining;
+  }
+  // The last triangle closes the polygon.
+  {
+    const std::size_t i = head, in = nxt[i], ip = prv[i];
+    const TriangleId t = Impl::new_triangle(*this);
+    if (Impl::has_labels(*this)) Impl::ensure_labels(*this);
+    Impl::set_triangle(*this, t, w[ip], w[i], w[in]);
+    Impl::link(*this, 3 * t + 0, edge_outer[i]);
+    Impl::link(*this, 3 * t + 1, edge_outer[in]);
+    Impl::link(*this, 3 * t + 2, edge_outer[ip]);
+    if (Impl::has_labels(*this)) {
+      edge_label_[3 * t + 0] = edge_label[i];
+      edge_label_[3 * t + 1] = edge_label[in];
+      edge_label_[3 * t + 2] = edge_label[ip];
+    }
+    for (CornerId c = 3 * t; c < 3 * t + 3; ++c) check.push_back(c);
+    hint_ = 3 * t;
+  }
+  Impl::legalize(*this, check);
 }
 
 VertexId Triangulation::split(CornerId c, int num, int den) {

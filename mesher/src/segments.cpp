@@ -11,6 +11,7 @@
 // Lawson's flips. Every test is exact.
 #include <gq/kernel/constructions.hpp>
 #include <gq/kernel/error.hpp>
+#include <gq/kernel/number_types.hpp>
 #include <gq/kernel/predicates.hpp>
 #include <gq/mesher/triangulation.hpp>
 
@@ -34,6 +35,16 @@ struct Piece {
   VertexId a, b;
   SegmentId s;
 };
+
+// Whether p lies strictly between a and b in the direction of the segment A -> B (exact): its
+// projection on that direction is strictly between theirs (a and b in either order).
+bool strictly_ahead(const Point2& p, const Point2& a, const Point2& b, const Point2& A, const Point2& B) {
+  const Rational dx = to_rational(B.x) - to_rational(A.x), dy = to_rational(B.y) - to_rational(A.y);
+  const Rational px = to_rational(p.x), py = to_rational(p.y);
+  const Rational from_a = (px - to_rational(a.x)) * dx + (py - to_rational(a.y)) * dy;
+  const Rational from_b = (px - to_rational(b.x)) * dx + (py - to_rational(b.y)) * dy;
+  return (from_a > 0 && from_b < 0) || (from_a < 0 && from_b > 0);
+}
 
 // The crossing point of the segments p0-p1 and q0-q1 (pre: they cross properly), rounded.
 std::optional<Approx2> crossing_point(const Point2& p0, const Point2& p1, const Point2& q0, const Point2& q1) {
@@ -88,16 +99,14 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
           }
           const Sign ox = orient(tr, a, x, b), oy = orient(tr, a, y, b);
           if (ox == Sign::zero && strictly_between(pa, tr.points_[x], pb)) {
-            if (report != nullptr && tr.kinds_[x] == VertexKind::input && !tr.is_constrained(prev(c)))
-              ++report->vertices_on_segments;
+            if (report != nullptr && s == s0 && tr.kinds_[x] == VertexKind::input) ++report->vertices_on_segments;
             add_segment_to_edge(tr, prev(c), s, report);
             work.push_back({x, b, s});
             done = true;
             break;
           }
           if (oy == Sign::zero && strictly_between(pa, tr.points_[y], pb)) {
-            if (report != nullptr && tr.kinds_[y] == VertexKind::input && !tr.is_constrained(next(c)))
-              ++report->vertices_on_segments;
+            if (report != nullptr && s == s0 && tr.kinds_[y] == VertexKind::input) ++report->vertices_on_segments;
             add_segment_to_edge(tr, next(c), s, report);
             work.push_back({y, b, s});
             done = true;
@@ -137,7 +146,7 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
       }
       const Sign oz = orient(tr, a, b, z);
       if (oz == Sign::zero) {
-        if (report != nullptr && tr.kinds_[z] == VertexKind::input) ++report->vertices_on_segments;
+        if (report != nullptr && s == s0 && tr.kinds_[z] == VertexKind::input) ++report->vertices_on_segments;
         end = z;
         break;
       }
@@ -145,20 +154,45 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     }
 
     if (crossing) {
-      // The piece a -> b crosses the constrained edge x - y: insert their crossing point, rounded.
-      // (Computed from the two pieces, not from the input segments: a crossing of the input segments
-      // can round onto a vertex the pieces have already passed, and rerouting through it then goes
-      // back and forth between nearly concurrent segments without end.)
+      // The piece a -> b crosses the constrained edge x - y. The new vertex is the double nearest to
+      // the crossing of the two input segments, when they cross properly and that double is not a
+      // vertex yet (so in general position every crossing vertex is the rounded exact crossing).
+      // Otherwise it is the rounded crossing of the two pieces: an input crossing that rounds onto
+      // an existing vertex may lie behind a piece, and rerouting through it would go back and forth
+      // between nearly concurrent segments without end. The first rule applies at most once per pair
+      // of segments, so it cannot cycle either.
       const VertexId x = tr.tv_[next(c)], y = tr.tv_[prev(c)];
       const std::vector<SegmentId> others = tr.labels_[tr.edge_label_[c]];
       std::optional<Approx2> cp;
-      if (!cp) cp = crossing_point(pa, pb, tr.points_[x], tr.points_[y]);
-      if (!cp) throw Error("insert_segment: crossing without a crossing point (internal error)");
-      if (report != nullptr) {
+      bool is_new = false;
+      VertexId v = no_index;
+      {
+        const auto& es = tr.segment_ends_[s];
+        const auto& et = tr.segment_ends_[others.front()];
+        const Segment2 ss{tr.points_[es[0]], tr.points_[es[1]]}, st{tr.points_[et[0]], tr.points_[et[1]]};
+        if (classify(ss, st).relation == SegmentRelation::proper_crossing) {
+          cp = crossing_point(ss.a, ss.b, st.a, st.b);
+          // ... and strictly inside both pieces along their segments' directions, so the chains stay
+          // in order along their segments.
+          if (cp && strictly_ahead(cp->point, pa, pb, ss.a, ss.b) &&
+              strictly_ahead(cp->point, tr.points_[x], tr.points_[y], st.a, st.b)) {
+            const Location loc = locate(tr, cp->point, tr.hint_, tr.walk_rng_);
+            if (loc.kind != Location::on_vertex && loc.kind != Location::outside) {
+              v = insert_at(tr, cp->point, loc, VertexKind::crossing);
+              is_new = true;
+            }
+          }
+        }
+      }
+      if (v == no_index) {
+        cp = crossing_point(pa, pb, tr.points_[x], tr.points_[y]);
+        if (!cp) throw Error("insert_segment: crossing without a crossing point (internal error)");
+        v = insert_point(tr, cp->point, VertexKind::crossing, &is_new);
+      }
+      if (report != nullptr && is_new) {
         ++report->crossings;
         report->max_crossing_rounding = std::max(report->max_crossing_rounding, cp->error);
       }
-      const VertexId v = insert_point(tr, cp->point, VertexKind::crossing);
 #ifdef GQ_DEBUG_SEGMENTS
       std::fprintf(stderr, "  crosses %u-%u: vertex %u\n", x, y, v);
 #endif
@@ -367,6 +401,11 @@ Triangulation Triangulation::build(std::span<const Point2> points, std::span<con
   for (std::size_t i = 0; i < segments.size(); ++i) {
     if (budget.progress && i % check_every == 0 && !budget.progress(1.0))
       throw Cancelled("Triangulation::build: cancelled by the progress callback");
+    // Checked between segments, so every inserted segment is complete (a segment's own crossings can
+    // take the count past the limit by the number of crossings on it).
+    if (budget.max_vertices != 0 && tr.points_.size() >= budget.max_vertices)
+      throw Cancelled("Triangulation::build: the vertex budget (" + std::to_string(budget.max_vertices) +
+                      ") ran out while inserting segments");
     const VertexId a = tr.input_map_[segments[i][0]], b = tr.input_map_[segments[i][1]];
     if (a == b) {
       ++rep.zero_length_segments;

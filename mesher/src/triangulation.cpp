@@ -481,25 +481,27 @@ void Triangulation::insert(std::span<const Point2> points, std::span<VertexId> o
     if (!is_finite(points[i]))
       throw InputError("<input>", 0, "vertex " + std::to_string(i), "non-finite coordinate (NaN or Inf)");
   const std::vector<std::uint32_t> order = spatial_order(points, 0x5eed);
-  // The points in insertion order, gathered in one pass (the gather's cache misses overlap; inside
-  // the insertion loop each would stall it).
-  std::vector<Point2> sorted(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = points[order[k]];
   points_.reserve(points_.size() + points.size());
   kinds_.reserve(kinds_.size() + points.size());
   vertex_corner_.reserve(vertex_corner_.size() + points.size());
   tv_.reserve(tv_.size() + 6 * points.size() + 12);
   opp_.reserve(opp_.size() + 6 * points.size() + 12);
   const std::size_t report_every = 1u << 14;
+  // The points are read in spatial order, so from all over the input array: fetch each a few
+  // insertions ahead (a cache miss inside the insertion would stall it; prefetched, they overlap).
+  constexpr std::size_t ahead = 16;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::uint32_t i = order[k];
+#if defined(__GNUC__)
+    if (k + ahead < order.size()) __builtin_prefetch(&points[order[k + ahead]]);
+#endif
     if (budget.max_vertices != 0 && points_.size() >= budget.max_vertices)
       throw Cancelled("Triangulation::insert: the vertex budget (" + std::to_string(budget.max_vertices) +
                       ") ran out");
     if (budget.progress && k % report_every == 0 &&
         !budget.progress(static_cast<double>(k) / static_cast<double>(order.size())))
       throw Cancelled("Triangulation::insert: cancelled by the progress callback");
-    const VertexId v = Impl::insert_point(*this, sorted[k], kind);
+    const VertexId v = Impl::insert_point(*this, points[i], kind);
     if (!out.empty()) out[i] = v;
   }
 }

@@ -31,7 +31,9 @@ string(REPLACE "." "[.]" version_regex "${PROJECT_VERSION}")
 gq_cli_test(cli_version_prints_the_version EXIT 0 ARGS --version STDOUT "^gqmesh ${version_regex}\n$" QUIET)
 gq_cli_test(cli_help_exits_0 EXIT 0 ARGS --help STDOUT "Usage:.*gqmesh predicates FILE.*Exit status" QUIET)
 gq_cli_test(cli_without_arguments_prints_usage_and_exits_2 EXIT 2 STDERR "Usage:")
-gq_cli_test(cli_unknown_command_exits_2 EXIT 2 ARGS frobnicate STDERR "frobnicate")
+gq_cli_test(cli_unknown_option_exits_2 EXIT 2 ARGS --frobnicate STDERR "frobnicate")
+# A bare name is a file to triangulate, as with Triangle (`triangle box` reads box.node).
+gq_cli_test(cli_bare_name_reads_its_node_file EXIT 1 ARGS ${CMAKE_CURRENT_BINARY_DIR}/frobnicate STDERR "frobnicate[.]node")
 gq_cli_test(cli_predicates_without_file_exits_2 EXIT 2 ARGS predicates STDERR "FILE")
 
 gq_cli_test(cli_predicates_on_hard_cases_exits_0 EXIT 0 ARGS predicates ${hard_cases}

@@ -35,8 +35,9 @@ struct DomainOptions {
 /// The classification of a triangulation's slots.
 struct Domain {
   std::vector<std::uint8_t> inside;   ///< per triangle slot: 1 for a kept real triangle
-  std::vector<double> attribute;      ///< per slot: regional attribute (0 when no region reached it)
-  std::vector<double> max_area;       ///< per slot: area bound (<= 0 when none)
+  std::vector<double> attribute;      ///< per slot: regional attribute (0 when no region reached it);
+                                      ///< empty when there are no region seeds
+  std::vector<double> max_area;       ///< per slot: area bound (<= 0 when none); empty likewise
   std::size_t kept = 0;               ///< number of kept triangles
   bool is_inside(TriangleId t) const { return t < inside.size() && inside[t] != 0; }
 };

@@ -20,8 +20,11 @@
 //
 // Exactness: every decision (orientation, in-circle, crossing, on-segment) is made with the exact
 // predicates of gq::kernel on the stored doubles. The only roundings are the coordinates of the
-// vertices the triangulation constructs itself (segment crossings, split points); each is stored as
-// the double nearest to the exact point, and the triangulation is then valid in those stored doubles.
+// vertices the triangulation constructs itself: a split point is the double nearest to the exact
+// point of the edge, and a crossing vertex the double nearest to the exact crossing of the two
+// constrained pieces that cross (a piece may already end at an earlier rounded crossing, so the
+// vertex can differ from the rounded crossing of the input segments by a few ulps; see
+// BuildReport::max_chain_deviation). The triangulation is valid in the stored doubles.
 #pragma once
 
 #include <array>
@@ -49,7 +52,7 @@ inline constexpr VertexId infinite_vertex = 0xfffffffeu;
 /// How a vertex came to be, which decides whether Delete may remove it.
 enum class VertexKind : std::uint8_t {
   input,     ///< given by the user (Build, or Insert with this kind): never removed
-  crossing,  ///< the rounded crossing point of two input segments: never removed
+  crossing,  ///< the rounded crossing point of two constrained pieces: never removed
   split,     ///< added on a constrained edge by Split: never removed
   free,      ///< added in the interior (a circumcenter): the only kind Delete removes
   removed,   ///< was free and has been removed; its id is not reused
@@ -62,7 +65,8 @@ using ProgressCallback = std::function<bool(double fraction_done)>;
 
 /// Limits for one operation.
 struct Budget {
-  /// Stop with gq::Cancelled when this many vertices would exist (0: no limit).
+  /// Stop with gq::Cancelled when this many vertices would exist (0: no limit). Build checks it
+  /// before each point and between segments (so a segment's own crossings complete).
   std::size_t max_vertices = 0;
   ProgressCallback progress;
 };
@@ -73,9 +77,11 @@ struct BuildReport {
   std::size_t duplicate_vertices = 0;      ///< input vertices equal to an earlier one (merged)
   std::size_t zero_length_segments = 0;    ///< segments whose endpoints coincide (dropped)
   std::size_t duplicate_segments = 0;      ///< segments equal to an earlier one (merged)
-  std::size_t vertices_on_segments = 0;    ///< vertices found in a segment's interior (segment split)
+  std::size_t vertices_on_segments = 0;    ///< input vertices found in a segment's interior (the segment
+                                           ///< is split there), counted once per segment and vertex
   std::size_t overlapping_segments = 0;    ///< collinear overlaps (the shared part is one chain)
-  std::size_t crossings = 0;               ///< crossing points inserted
+  std::size_t crossings = 0;               ///< crossing vertices inserted (a crossing whose rounded point
+                                           ///< is an existing vertex is routed through it, not counted)
   /// The largest distance from a crossing vertex to the exact crossing point of the two segment
   /// pieces it was computed from (at most half an ulp per coordinate: the rounding).
   double max_crossing_rounding = 0.0;
