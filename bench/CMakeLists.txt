@@ -4,6 +4,8 @@
 #   cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DGQ_BUILD_BENCH=ON
 #   cmake --build build-bench --target gq_bench_predicates
 #   build-bench/bench/gq_bench_predicates
+#   cmake --build build-bench --target gq_bench_cdt gq_cgal_triangulate_node gqmesh   (CGAL only)
+#   build-bench/bench/gq_bench_cdt; bench/cli_bench.sh
 #
 # See docs/performance.md for the results.
 
@@ -31,6 +33,24 @@ if(CGAL_FOUND)
   gq_target_options(gq_bench_cgal)
   target_link_libraries(gq_bench_cgal PRIVATE CGAL::CGAL)
   target_link_libraries(gq_bench_predicates PRIVATE gq_bench_cgal)
+
+  # gq_bench_cdt: gq::Triangulation::build against CGAL's Delaunay and constrained Delaunay
+  # triangulations. It exists only with CGAL (there is nothing to compare with otherwise); the CGAL
+  # side is a library of its own for CGAL's flags, the gqmesh side is built with the project's.
+  add_library(gq_bench_cdt_cgal STATIC cdt_cgal.cpp)
+  gq_target_options(gq_bench_cdt_cgal)
+  # CGAL's GMP setup finds the project's FindGMP (first on CMAKE_MODULE_PATH), which sets only the
+  # imported targets, so CGAL's own link line lacks libgmp: name GMP and MPFR here.
+  target_link_libraries(gq_bench_cdt_cgal PRIVATE CGAL::CGAL GMP::gmpxx MPFR::mpfr)
+  add_executable(gq_bench_cdt cdt_bench.cpp)
+  gq_target_options(gq_bench_cdt)
+  target_link_libraries(gq_bench_cdt PRIVATE gq::mesher GMP::gmpxx MPFR::mpfr gq_bench_cdt_cgal)
+
+  # The file-to-file peer of `gqmesh FILE.node` for bench/cli_bench.sh: CGAL's Delaunay
+  # triangulation of a Triangle .node file, written as .1.node / .1.ele.
+  add_executable(gq_cgal_triangulate_node cgal_triangulate_node.cpp)
+  gq_target_options(gq_cgal_triangulate_node)
+  target_link_libraries(gq_cgal_triangulate_node PRIVATE CGAL::CGAL GMP::gmpxx MPFR::mpfr)
 else()
   message(STATUS "gqmesh bench: CGAL not found, the CGAL comparators are not built")
   target_sources(gq_bench_predicates PRIVATE no_cgal.cpp)

@@ -21,10 +21,11 @@
 // Exactness: every decision (orientation, in-circle, crossing, on-segment) is made with the exact
 // predicates of gq::kernel on the stored doubles. The only roundings are the coordinates of the
 // vertices the triangulation constructs itself: a split point is the double nearest to the exact
-// point of the edge, and a crossing vertex the double nearest to the exact crossing of the two
-// constrained pieces that cross (a piece may already end at an earlier rounded crossing, so the
-// vertex can differ from the rounded crossing of the input segments by a few ulps; see
-// BuildReport::max_chain_deviation). The triangulation is valid in the stored doubles.
+// point of the edge; a crossing vertex is the double nearest to the exact crossing of the two input
+// segments, unless that double is a vertex already or lies outside the crossing pieces (nearly
+// concurrent segments), where it is the rounded crossing of the two pieces instead (a few ulps off;
+// see BuildReport::max_chain_deviation and docs/data-structure.md). The triangulation is valid in
+// the stored doubles.
 #pragma once
 
 #include <array>
@@ -52,7 +53,7 @@ inline constexpr VertexId infinite_vertex = 0xfffffffeu;
 /// How a vertex came to be, which decides whether Delete may remove it.
 enum class VertexKind : std::uint8_t {
   input,     ///< given by the user (Build, or Insert with this kind): never removed
-  crossing,  ///< the rounded crossing point of two constrained pieces: never removed
+  crossing,  ///< the rounded crossing point of two segments (see above): never removed
   split,     ///< added on a constrained edge by Split: never removed
   free,      ///< added in the interior (a circumcenter): the only kind Delete removes
   removed,   ///< was free and has been removed; its id is not reused
