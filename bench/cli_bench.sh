@@ -1,0 +1,162 @@
+#!/usr/bin/env bash
+# cli_bench.sh: the file-to-file benchmark. Times `gqmesh FILE.node` against the CGAL program
+# `gq_cgal_triangulate_node FILE.node` (Delaunay_triangulation_2<Epick>, bench/cgal_triangulate_node.cpp):
+# both read the Triangle .node file and write FILE.1.node and FILE.1.ele. Each program runs R times
+# (default 3) under /usr/bin/time -v; the table gives the minimum elapsed (wall clock) time and the
+# largest peak RSS ("Maximum resident set size") of the runs, the ratios gqmesh/CGAL, and whether the
+# two .1.ele files hold the same triangles.
+#
+#   bench/cli_bench.sh [--build DIR] [--gqmesh PATH] [--runs R] [--n N] [--keep] [FILE.node]
+#
+#   --build DIR    build directory with bench/gq_cgal_triangulate_node and bench/gq_bench_cdt
+#                  (default: build-cdt-bench, then build-bench, relative to the repository)
+#   --gqmesh PATH  the gqmesh executable (default: build-bench/tools/gqmesh, then DIR/tools/gqmesh)
+#   --runs R       runs per program (default 3)
+#   --n N          without FILE: the number of uniform random points to generate (default 1000000,
+#                  written with `gq_bench_cdt --write-node`)
+#   --keep         keep the scratch directory (input copies and outputs) and print its path
+# When gqmesh cannot triangulate a .node file yet (it exits non-zero or writes no .1.ele for a
+# four-point file), the script says so and measures the CGAL program alone.
+# Targets (from the issue): gqmesh time <= 0.6x the CGAL program's, gqmesh peak RSS <= 130 MB.
+set -euo pipefail
+
+repo=$(cd "$(dirname "$0")/.." && pwd)
+build="" gqmesh="" runs=3 n=1000000 keep=0 input=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build=$2; shift 2 ;;
+    --gqmesh) gqmesh=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
+    --n) n=$2; shift 2 ;;
+    --keep) keep=1; shift ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
+    -*) echo "cli_bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+    *) input=$1; shift ;;
+  esac
+done
+
+if [ -z "$build" ]; then
+  for d in "$repo/build-cdt-bench" "$repo/build-bench"; do
+    if [ -x "$d/bench/gq_cgal_triangulate_node" ]; then build=$d; break; fi
+  done
+fi
+cgal=${build:+$build/bench/gq_cgal_triangulate_node}
+if [ -z "$cgal" ] || [ ! -x "$cgal" ]; then
+  echo "cli_bench.sh: gq_cgal_triangulate_node not found (build it: cmake --build DIR --target gq_cgal_triangulate_node; it needs CGAL)" >&2
+  exit 1
+fi
+if [ -z "$gqmesh" ]; then
+  for g in "$repo/build-bench/tools/gqmesh" "$build/tools/gqmesh"; do
+    if [ -x "$g" ]; then gqmesh=$g; break; fi
+  done
+fi
+if [ ! -x /usr/bin/time ]; then
+  echo "cli_bench.sh: /usr/bin/time is missing (Debian package 'time')" >&2
+  exit 1
+fi
+
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/gq-cli-bench.XXXXXX")
+if [ "$keep" -eq 0 ]; then trap 'rm -rf "$scratch"' EXIT; fi
+
+if [ -z "$input" ]; then
+  input=$scratch/uniform.node
+  "$build/bench/gq_bench_cdt" --write-node "$input" --n "$n" >&2
+fi
+if [ ! -r "$input" ]; then echo "cli_bench.sh: cannot read $input" >&2; exit 1; fi
+npoints=$(awk '!/^[[:space:]]*(#|$)/ {print $1; exit}' "$input")
+
+# Can gqmesh triangulate a .node file?
+gq_ok=0 gq_why=""
+if [ -z "$gqmesh" ]; then
+  gq_why="no gqmesh executable found (looked in build-bench/tools and $build/tools)"
+else
+  mkdir -p "$scratch/probe"
+  printf '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n' > "$scratch/probe/square.node"
+  if (cd "$scratch/probe" && "$gqmesh" square.node) > "$scratch/probe/log" 2>&1 && [ -s "$scratch/probe/square.1.ele" ]; then
+    gq_ok=1
+  else
+    gq_why="$gqmesh cannot triangulate a .node file yet ($(head -c 200 "$scratch/probe/log" | tr '\n' ' '))"
+  fi
+fi
+
+# run_prog NAME EXE: R runs on a private copy of the input; sets best_s, peak_kb, tris, status.
+run_prog() {
+  local name=$1 exe=$2 dir=$scratch/$1 r elapsed kb s
+  mkdir -p "$dir"
+  ln -f "$input" "$dir/in.node" 2>/dev/null || cp "$input" "$dir/in.node"
+  cat "$dir/in.node" > /dev/null  # warm the page cache for every run alike
+  best_s="" peak_kb=0 status=ok
+  for ((r = 1; r <= runs; r++)); do
+    rm -f "$dir/in.1.node" "$dir/in.1.ele"
+    if ! (cd "$dir" && /usr/bin/time -v "$exe" in.node) > "$dir/out.$r" 2> "$dir/time.$r"; then
+      status="failed (exit status, see $dir/time.$r)"
+    fi
+    elapsed=$(sed -n 's/^[[:space:]]*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$dir/time.$r")
+    kb=$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$dir/time.$r")
+    # h:mm:ss or m:ss(.xx) -> seconds
+    s=$(awk -F: '{ t = 0; for (i = 1; i <= NF; i++) t = t * 60 + $i; printf "%.2f", t }' <<< "$elapsed")
+    echo "cli_bench.sh: $name run $r: ${s} s, ${kb} kB" >&2
+    if [ -z "$best_s" ] || awk -v a="$s" -v b="$best_s" 'BEGIN { exit !(a < b) }'; then best_s=$s; fi
+    if [ "$kb" -gt "$peak_kb" ]; then peak_kb=$kb; fi
+  done
+  if [ -s "$dir/in.1.ele" ]; then
+    tris=$(awk '!/^[[:space:]]*(#|$)/ {print $1; exit}' "$dir/in.1.ele")
+  else
+    tris="-"
+    status="no .1.ele written"
+  fi
+}
+
+# The triangles of a .ele file, each rotated to start at its smallest vertex, sorted.
+canonical_ele() {
+  awk 'NR > 1 && !/^[[:space:]]*(#|$)/ {
+         a = $2; b = $3; c = $4
+         if (b < a && b < c) print b, c, a; else if (c < a && c < b) print c, a, b; else print a, b, c
+       }' "$1" | LC_ALL=C sort
+}
+
+run_prog cgal "$cgal"
+cgal_s=$best_s cgal_kb=$peak_kb cgal_tris=$tris cgal_status=$status
+if [ "$gq_ok" -eq 1 ]; then
+  run_prog gqmesh "$gqmesh"
+  gq_s=$best_s gq_kb=$peak_kb gq_tris=$tris gq_status=$status
+  same="-"
+  if [ "$gq_status" = ok ] && [ "$cgal_status" = ok ]; then
+    if cmp -s <(canonical_ele "$scratch/cgal/in.1.ele") <(canonical_ele "$scratch/gqmesh/in.1.ele"); then
+      same=identical
+    else
+      same=differ
+    fi
+  fi
+fi
+
+mb() { awk -v k="$1" 'BEGIN { printf "%.1f", k * 1024 / 1e6 }'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "n/a" }'; }
+
+echo "## gqmesh file-to-file benchmark (bench/cli_bench.sh)"
+echo
+echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
+echo "- machine: $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1), $(nproc) cores"
+echo "- input: $input ($npoints points$( [ "$input" = "$scratch/uniform.node" ] && echo ", uniform random, written by gq_bench_cdt --write-node"))"
+echo "- each program run $runs times under /usr/bin/time -v: minimum elapsed (wall clock) time, largest peak RSS; MB = 10^6 bytes"
+echo
+echo "| program | command | elapsed s | peak RSS MB | time / CGAL | RSS / CGAL | triangles | status |"
+echo "|---|---|--:|--:|--:|--:|--:|---|"
+echo "| CGAL Delaunay_triangulation_2<Epick> | gq_cgal_triangulate_node FILE.node | $cgal_s | $(mb "$cgal_kb") | 1.00 | 1.00 | $cgal_tris | $cgal_status |"
+if [ "$gq_ok" -eq 1 ]; then
+  echo "| gqmesh | gqmesh FILE.node | $gq_s | $(mb "$gq_kb") | $(ratio "$gq_s" "$cgal_s") | $(ratio "$gq_kb" "$cgal_kb") | $gq_tris | $gq_status |"
+  echo
+  echo "- triangles of the two .1.ele files (as sets): $same"
+  echo
+  echo "### Targets"
+  echo
+  t_ok=$(awk -v a="$gq_s" -v b="$cgal_s" 'BEGIN { print (a <= 0.6 * b) ? "PASS" : "FAIL" }')
+  m_ok=$(awk -v k="$gq_kb" 'BEGIN { print (k * 1024 <= 130e6) ? "PASS" : "FAIL" }')
+  echo "- $t_ok gqmesh time / CGAL program time = $(ratio "$gq_s" "$cgal_s") (target <= 0.6)"
+  echo "- $m_ok gqmesh peak RSS = $(mb "$gq_kb") MB (target <= 130 MB)"
+else
+  echo "| gqmesh | gqmesh FILE.node | not measured yet | | | | | $gq_why |"
+  echo
+  echo "gqmesh is not measured yet: $gq_why"
+fi
+if [ "$keep" -eq 1 ]; then echo; echo "(scratch directory kept: $scratch)"; fi
