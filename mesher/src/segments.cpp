@@ -62,7 +62,8 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
   std::deque<std::pair<VertexId, VertexId>> queue;
   std::vector<std::pair<VertexId, VertexId>> created;
   std::vector<CornerId> legal;
-  std::set<SegmentId> touched{s0};
+  // Segments that were routed through an existing vertex: only they can have a detour to remove.
+  std::set<SegmentId> touched;
 
   while (!work.empty()) {
     if (++guard > limit)
@@ -209,9 +210,13 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
           for (const SegmentId t : segs) {
             work.push_back({v, y, t});
             work.push_back({x, v, t});
-            touched.insert(t);
+            if (!is_new) touched.insert(t);
           }
         }
+      }
+      if (!is_new) {
+        touched.insert(s);
+        for (const SegmentId t : others) touched.insert(t);
       }
       work.push_back({v, b, s});
       work.push_back({a, v, s});
