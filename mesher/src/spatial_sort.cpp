@@ -44,22 +44,45 @@ struct HilbertTable {
 };
 constexpr HilbertTable hilbert_table;
 
+// Two levels per step: the same machine composed with itself, indexed by the state and two bits
+// of x and of y, giving four bits of the index and the next state.
+struct HilbertTable2 {
+  std::uint8_t digits[4][16];  // [state][(x bits << 2) | y bits]
+  std::uint8_t next[4][16];
+  constexpr HilbertTable2() : digits(), next() {
+    for (unsigned state = 0; state < 4; ++state)
+      for (unsigned xb = 0; xb < 4; ++xb)
+        for (unsigned yb = 0; yb < 4; ++yb) {
+          const unsigned q1 = ((xb >> 1) << 1) | (yb >> 1), q0 = ((xb & 1u) << 1) | (yb & 1u);
+          const unsigned s1 = hilbert_table.next[state][q1];
+          digits[state][(xb << 2) | yb] =
+              static_cast<std::uint8_t>((hilbert_table.digit[state][q1] << 2) | hilbert_table.digit[s1][q0]);
+          next[state][(xb << 2) | yb] = hilbert_table.next[s1][q0];
+        }
+  }
+};
+constexpr HilbertTable2 hilbert_table2;
+
 std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y) {
+  static_assert(hilbert_order % 2 == 0);
   std::uint64_t d = 0;
   unsigned state = 0;
-  for (int level = hilbert_order - 1; level >= 0; --level) {
-    const unsigned q = (((x >> level) & 1u) << 1) | ((y >> level) & 1u);
-    d = (d << 2) | hilbert_table.digit[state][q];
-    state = hilbert_table.next[state][q];
+  for (int level = hilbert_order - 2; level >= 0; level -= 2) {
+    const unsigned q = (((x >> level) & 3u) << 2) | ((y >> level) & 3u);
+    d = (d << 4) | hilbert_table2.digits[state][q];
+    state = hilbert_table2.next[state][q];
   }
   return d;
 }
 
 // Cell coordinate of v in [lo, hi] (finite): 0 .. 2^order - 1, without overflow for any doubles.
-std::uint32_t cell(double v, double lo, double half_width) {
-  if (!(half_width > 0.0)) return 0;
-  const double f = (v / 2 - lo / 2) / half_width;  // in [0, 2]
-  const double c = std::floor(f * 0.5 * static_cast<double>((1u << hilbert_order) - 1));
+// scale = (2^order - 1) / (2 half_width), precomputed (a multiplication, not a division, per
+// coordinate; the rounding only moves a point between neighbouring cells).
+std::uint32_t cell(double v, double lo, double scale, double half_width) {
+  const double f = (v / 2 - lo / 2);
+  // A tiny half width makes the scale overflow: divide instead.
+  const double c = std::floor(std::isfinite(2 * scale) ? f * 2 * scale
+                                                       : f / half_width * static_cast<double>((1u << hilbert_order) - 1));
   if (!(c > 0.0)) return 0;
   const double top = static_cast<double>((1u << hilbert_order) - 1);
   return static_cast<std::uint32_t>(std::min(c, top));
@@ -109,6 +132,8 @@ std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::ui
   }
   // One scale for both axes, so the curve follows the points' shape.
   const double half_width = std::max(hx / 2 - lx / 2, hy / 2 - ly / 2);
+  // (v / 2 - lo / 2) * 2 * scale with scale = (2^order - 1) / (2 half_width) is in [0, 2^order - 1].
+  const double scale = half_width > 0.0 ? static_cast<double>((1u << hilbert_order) - 1) / 2 / half_width : 0.0;
   // BRIO rounds: each point draws its round independently, the last round with probability 1/2,
   // the one before with 1/4, and so on (the first 64-odd points form round 0), from a fixed-seed
   // generator; inside a round, Hilbert order. Sequential over the input, so no cache misses here.
@@ -120,7 +145,7 @@ std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::ui
     const int from_last = std::countr_zero(r);
     const auto round = static_cast<std::uint64_t>(std::max(0, rounds - 1 - from_last));
     const Point2& p = points[i];
-    keys[i] = (round << (2 * hilbert_order)) | hilbert_index(cell(p.x, lx, half_width), cell(p.y, ly, half_width));
+    keys[i] = (round << (2 * hilbert_order)) | hilbert_index(cell(p.x, lx, scale, half_width), cell(p.y, ly, scale, half_width));
   }
   radix_sort(keys, order);
   return order;

@@ -248,7 +248,9 @@ Location Impl::locate(const Tr& tr, const Point2& p, CornerId start, std::uint64
       if (s[i] == Sign::negative) {
         const CornerId o = tr.opp_[c];
         const TriangleId n = tri(o);
-        if (is_ghost(tr, n)) {
+        // Across a real triangle's edge, the triangle is a ghost exactly when its vertex facing
+        // that edge is the infinite one.
+        if (tr.tv_[o] == infinite_vertex) {
           loc.kind = Location::outside;
           loc.triangle = n;
           return loc;
@@ -356,8 +358,10 @@ VertexId Impl::insert_at(Tr& tr, const Point2& p, const Location& loc, VertexKin
   for (const TriangleId t : cavity) tr.in_cavity_[t] = 0;
 
   const std::size_t m = boundary.size();
+  // (No % m in these loops: an integer division per edge cost a quarter of the insertion.)
   for (std::size_t j = 0; j < m; ++j)
-    if (boundary[j].b != boundary[(j + 1) % m].a) throw Error("triangulation: cavity is not a disk (internal error)");
+    if (boundary[j].b != boundary[j + 1 == m ? 0 : j + 1].a)
+      throw Error("triangulation: cavity is not a disk (internal error)");
 
   const VertexId v = existing != no_index ? existing : add_vertex(tr, p, kind);
   static thread_local std::vector<TriangleId> slots;
@@ -389,7 +393,7 @@ VertexId Impl::insert_at(Tr& tr, const Point2& p, const Location& loc, VertexKin
       tr.edge_label_[3 * t + 2] = no_index;
     }
   }
-  for (std::size_t j = 0; j < m; ++j) link(tr, 3 * slots[j] + 1, 3 * slots[(j + 1) % m] + 2);
+  for (std::size_t j = 0; j < m; ++j) link(tr, 3 * slots[j] + 1, 3 * slots[j + 1 == m ? 0 : j + 1] + 2);
   tr.vertex_corner_[v] = 3 * slots[0];
   if (split_label != no_index) {
     // The two halves of the split edge: the spokes v -> split_u and v -> split_w.
