@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <map>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -401,7 +402,7 @@ Triangulation Triangulation::build(std::span<const Point2> points, std::span<con
     throw InputError("<input>", 0, "segments",
                      "all vertices are collinear: there is no triangle to carry the segments");
   }
-  std::set<std::pair<VertexId, VertexId>> seen;
+  std::map<std::pair<VertexId, VertexId>, SegmentId> seen;  // endpoints (sorted) -> first segment
   const std::size_t check_every = 256;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     if (budget.progress && i % check_every == 0 && !budget.progress(1.0))
@@ -417,9 +418,24 @@ Triangulation Triangulation::build(std::span<const Point2> points, std::span<con
       warn("segment " + std::to_string(i) + " has zero length: dropped");
       continue;
     }
-    if (!seen.insert({std::min(a, b), std::max(a, b)}).second) {
+    const auto [it, first] = seen.emplace(std::pair{std::min(a, b), std::max(a, b)}, static_cast<SegmentId>(i));
+    if (!first) {
       ++rep.duplicate_segments;
-      warn("segment " + std::to_string(i) + " repeats an earlier segment: both share one chain");
+      warn("segment " + std::to_string(i) + " repeats segment " + std::to_string(it->second) + ": both share one chain");
+      // Label the earlier segment's chain, not a second walk along it: that chain may bend by an ulp
+      // at rounded crossings, and a new walk would cross it again and again.
+      const std::vector<VertexId> chain = tr.segment_chain(it->second);
+      if (chain.size() >= 2 && chain.back() == tr.segment_ends_[it->second][1]) {
+        const auto id = static_cast<SegmentId>(i);
+        if (tr.segment_ends_.size() <= id) tr.segment_ends_.resize(static_cast<std::size_t>(id) + 1, {no_index, no_index});
+        tr.segment_ends_[id] = {a, b};
+        for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+          CornerId e = tr.find_edge(chain[k], chain[k + 1]);
+          if (e == no_index) e = tr.find_edge(chain[k + 1], chain[k]);
+          Impl::add_segment_to_edge(tr, e, id, nullptr);
+        }
+        continue;
+      }
     }
     tr.insert_segment(a, b, static_cast<SegmentId>(i), &rep);
   }
