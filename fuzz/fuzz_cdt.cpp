@@ -217,15 +217,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           if (constrained.empty()) break;
           const gq::CornerId c = constrained[in.u8() % constrained.size()];
           const int which = in.u8() % 3;
-          const gq::Point2 a = t.point(t.vertex(gq::Triangulation::next(c))), b = t.point(t.vertex(gq::Triangulation::prev(c)));
           try {
             (void)t.split(c, which == 2 ? 2 : 1, which == 0 ? 2 : 3);
           } catch (const gq::Error& err) {
             // Documented refusal: the split point rounds onto an endpoint (an edge of a few ulps).
             const std::string msg = err.what();
             if (msg.find("too short") == std::string::npos) throw;
-            (void)a;
-            (void)b;
           }
           what = "split";
           break;

@@ -298,12 +298,12 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   if (mesh.attributes_per_point > 0) {
     const std::size_t k = mesh.attributes_per_point;
     mesh.point_attributes.resize(mesh.points.size() * k, 0.0);
-    std::vector<std::pair<std::uint32_t, SegmentId>> on_segment(tr.vertex_count(), {no_index, no_index});
+    std::vector<SegmentId> on_segment(tr.vertex_count(), no_index);  // a segment through each vertex
     for (const SegmentId s : tr.segment_ids())
       for (const VertexId v : tr.segment_chain(s))
-        if (on_segment[v].second == no_index) on_segment[v] = {0, s};
+        if (on_segment[v] == no_index) on_segment[v] = s;
     for (const VertexId v : constructed) {
-      const SegmentId s = on_segment[v].second;
+      const SegmentId s = on_segment[v];
       if (s == no_index) continue;
       const auto ends = tr.segment_endpoints(s);
       const Point2 a = tr.point(ends[0]), b = tr.point(ends[1]), p = tr.point(v);

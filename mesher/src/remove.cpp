@@ -75,22 +75,23 @@ void Triangulation::remove(VertexId v) {
     return Impl::orient(*this, a, b, p) != Sign::negative && Impl::orient(*this, b, c, p) != Sign::negative &&
            Impl::orient(*this, c, a, p) != Sign::negative;
   };
-  auto make = [&](std::size_t i) {
-    // The ear (w[prv i], w[i], w[nxt i]) as triangle (a, b, c): corner 0 faces b -> c (polygon edge
-    // i), corner 2 faces a -> b (polygon edge prv i), corner 1 faces the new edge c -> a.
+  // The ear (w[prv i], w[i], w[nxt i]) as triangle (a, b, c): corner 0 faces b -> c (polygon edge
+  // i), corner 2 faces a -> b (polygon edge prv i), corner 1 faces c -> a: a new edge, or, for the
+  // last triangle (close), polygon edge nxt i.
+  auto make = [&](std::size_t i, bool close) {
     const std::size_t ip = prv[i], in = nxt[i];
     const TriangleId t = Impl::new_triangle(*this);
-    if (Impl::has_labels(*this)) Impl::ensure_labels(*this);
     Impl::set_triangle(*this, t, w[ip], w[i], w[in]);
     Impl::link(*this, 3 * t + 0, edge_outer[i]);
     Impl::link(*this, 3 * t + 2, edge_outer[ip]);
+    if (close) Impl::link(*this, 3 * t + 1, edge_outer[in]);
     if (Impl::has_labels(*this)) {
       edge_label_[3 * t + 0] = edge_label[i];
+      edge_label_[3 * t + 1] = close ? edge_label[in] : no_index;
       edge_label_[3 * t + 2] = edge_label[ip];
-      edge_label_[3 * t + 1] = no_index;
     }
-    check.push_back(3 * t + 0);
-    check.push_back(3 * t + 2);
+    for (CornerId c = 3 * t; c < 3 * t + 3; ++c)
+      if (close || c != 3 * t + 1) check.push_back(c);
     edge_outer[ip] = 3 * t + 1;  // the polygon edge ip -> in is now faced from inside by corner 1
     edge_label[ip] = no_index;
     nxt[ip] = in;
@@ -117,27 +118,12 @@ void Triangulation::remove(VertexId v) {
     }
     if (pick == k0) pick = fallback;
     if (pick == k0) throw Error("remove: no ear found (internal error)");
-    make(pick);
+    make(pick, false);
     head = prv[pick];
     --remaining;
   }
   // The last triangle closes the polygon.
-  {
-    const std::size_t i = head, in = nxt[i], ip = prv[i];
-    const TriangleId t = Impl::new_triangle(*this);
-    if (Impl::has_labels(*this)) Impl::ensure_labels(*this);
-    Impl::set_triangle(*this, t, w[ip], w[i], w[in]);
-    Impl::link(*this, 3 * t + 0, edge_outer[i]);
-    Impl::link(*this, 3 * t + 1, edge_outer[in]);
-    Impl::link(*this, 3 * t + 2, edge_outer[ip]);
-    if (Impl::has_labels(*this)) {
-      edge_label_[3 * t + 0] = edge_label[i];
-      edge_label_[3 * t + 1] = edge_label[in];
-      edge_label_[3 * t + 2] = edge_label[ip];
-    }
-    for (CornerId c = 3 * t; c < 3 * t + 3; ++c) check.push_back(c);
-    hint_ = 3 * t;
-  }
+  hint_ = 3 * make(head, true);
   Impl::legalize(*this, check);
 }
 

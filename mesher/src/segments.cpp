@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <deque>
 #include <map>
 #include <set>
@@ -47,10 +46,6 @@ bool strictly_ahead(const Point2& p, const Point2& a, const Point2& b, const Poi
   return (from_a > 0 && from_b < 0) || (from_a < 0 && from_b > 0);
 }
 
-// The crossing point of the segments p0-p1 and q0-q1 (pre: they cross properly), rounded.
-std::optional<Approx2> crossing_point(const Point2& p0, const Point2& p1, const Point2& q0, const Point2& q1) {
-  return intersection(Segment2{p0, p1}, Segment2{q0, q1});
-}
 
 }  // namespace
 
@@ -73,9 +68,6 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     work.pop_back();
     const VertexId a = piece.a, b = piece.b;
     const SegmentId s = piece.s;
-#ifdef GQ_DEBUG_SEGMENTS
-    std::fprintf(stderr, "piece %u -> %u (segment %u)\n", a, b, s);
-#endif
     if (a == b) continue;
     const Point2& pa = tr.points_[a];
     const Point2& pb = tr.points_[b];
@@ -173,7 +165,7 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
         const auto& et = tr.segment_ends_[others.front()];
         const Segment2 ss{tr.points_[es[0]], tr.points_[es[1]]}, st{tr.points_[et[0]], tr.points_[et[1]]};
         if (classify(ss, st).relation == SegmentRelation::proper_crossing) {
-          cp = crossing_point(ss.a, ss.b, st.a, st.b);
+          cp = intersection(ss, st);
           // ... and strictly inside both pieces along their segments' directions, so the chains stay
           // in order along their segments.
           if (cp && strictly_ahead(cp->point, pa, pb, ss.a, ss.b) &&
@@ -187,7 +179,7 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
         }
       }
       if (v == no_index) {
-        cp = crossing_point(pa, pb, tr.points_[x], tr.points_[y]);
+        cp = intersection(Segment2{pa, pb}, Segment2{tr.points_[x], tr.points_[y]});
         if (!cp) throw Error("insert_segment: crossing without a crossing point (internal error)");
         v = insert_point(tr, cp->point, VertexKind::crossing, &is_new);
       }
@@ -195,9 +187,6 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
         ++report->crossings;
         report->max_crossing_rounding = std::max(report->max_crossing_rounding, cp->error);
       }
-#ifdef GQ_DEBUG_SEGMENTS
-      std::fprintf(stderr, "  crosses %u-%u: vertex %u\n", x, y, v);
-#endif
       if (v != x && v != y) {
         CornerId e = tr.find_edge(x, y);
         if (e == no_index) e = tr.find_edge(y, x);

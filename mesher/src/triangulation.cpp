@@ -376,11 +376,6 @@ VertexId Impl::insert_at(Tr& tr, const Point2& p, const Location& loc, VertexKin
       slots.push_back(new_triangle(tr));
     }
   }
-  for (std::size_t j = cavity.size(); j < slots.size(); ++j) {
-    const TriangleId t = slots[j];
-    tr.tv_[3 * t] = tr.tv_[3 * t + 1] = tr.tv_[3 * t + 2] = no_index;
-  }
-  if (tr.in_cavity_.size() < tr.triangle_slots()) tr.in_cavity_.resize(tr.triangle_slots() + 1024, 0);
   const bool labels = has_labels(tr);
   for (std::size_t j = 0; j < m; ++j) {
     const TriangleId t = slots[j];
