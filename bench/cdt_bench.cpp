@@ -18,8 +18,9 @@
 //                        square, 64 nearly concurrent ones (through within 1e-12 of one point,
 //                        endpoints on a circle of radius 0.45 around it)
 //   cdt-crossing-dense   the same 364 segments (from cdt-crossing's seed) with N uniform points
-// gqmesh: gq::Triangulation::build(points, segments, &report); gq::validate() runs on the first
-// repetition (untimed) and must pass. CGAL: Delaunay_triangulation_2<Epick> with a range insert;
+// gqmesh: gq::Triangulation::build(points, segments, &report), then round_to_doubles() (the exact
+// crossing vertices to doubles, as the CLI writes them; timed with the build); gq::validate() runs
+// on the first repetition (untimed) and must pass. CGAL: Delaunay_triangulation_2<Epick> with a range insert;
 // Constrained_Delaunay_triangulation_2 with Epick and No_constraint_intersection_requiring_constructions_tag
 // (cdt-noncrossing) or Epeck and Exact_intersections_tag (the crossing cases), insert_constraints.
 // Each repetition times gqmesh then CGAL (alternating, so a disturbance hits both), R times (default
@@ -303,6 +304,7 @@ struct GqRun {
   double cpu_ms = 0.0, wall_ms = 0.0;
   std::size_t vertices = 0, triangles = 0;
   gq::BuildReport report;
+  gq::RoundingReport rounding;
   std::vector<Tri> tris;
   std::vector<std::pair<double, double>> crossing_vertices;  // the points of VertexKind::crossing vertices
   bool validated = false, valid = false;
@@ -314,7 +316,9 @@ GqRun run_gq(const std::vector<gq::Point2>& pts, const std::vector<Seg>& segs, b
   GqRun r;
   try {
     const double c0 = now_cpu_ns(), w0 = now_wall_ns();
-    const gq::Triangulation t = gq::Triangulation::build(pts, segs, &r.report);
+    gq::Triangulation t = gq::Triangulation::build(pts, segs, &r.report);
+    // What would be written: the exact crossing vertices rounded to doubles (timed too).
+    r.rounding = t.round_to_doubles();
     r.cpu_ms = (now_cpu_ns() - c0) * 1e-6;
     r.wall_ms = (now_wall_ns() - w0) * 1e-6;
     r.vertices = t.live_vertex_count();
@@ -612,7 +616,7 @@ void print_crossing_table(const std::vector<Result>& rs) {
   std::printf("\n### Crossings: exact count (GMP rationals, all pairs) against gqmesh and CGAL\n\n");
   std::printf("| case | segments | exact crossing pairs | exact distinct crossing points | distinct after rounding to "
               "doubles | touching pairs | overlapping pairs | gq BuildReport::crossings | gq new vertices | gq crossing "
-              "vertices = a rounded exact crossing | gq max_crossing_rounding | CGAL new vertices |\n");
+              "vertices = a rounded exact crossing | gq rounding (rounded / displaced / merged / rebuilds; max displacement) | CGAL new vertices |\n");
   std::printf("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
   for (const Result& r : rs) {
     if (!r.crossing) continue;
@@ -624,8 +628,9 @@ void print_crossing_table(const std::vector<Result>& rs) {
     const std::string gnew = gok ? std::to_string(static_cast<long long>(g.vertices) - static_cast<long long>(r.distinct)) : "threw";
     const std::string cnew =
         cok ? std::to_string(static_cast<long long>(r.cgal_first.vertices) - static_cast<long long>(r.distinct)) : "threw";
-    char rounding[32];
-    std::snprintf(rounding, sizeof rounding, "%.3g", g.report.max_crossing_rounding);
+    char rounding[96];
+    std::snprintf(rounding, sizeof rounding, "%zu / %zu / %zu / %zu; %.3g", g.rounding.rounded, g.rounding.displaced,
+                  g.rounding.merged, g.rounding.rebuilds, g.rounding.max_displacement);
     const std::string match =
         gok ? std::to_string(r.gq_crossing_rounded_exact) + " of " + std::to_string(r.gq_crossing_vertices) : "-";
     std::printf("| %s | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %s | %s | %s |\n", r.def->name, r.segs,
@@ -753,8 +758,8 @@ int run(const Options& o) {
               o.reps);
   std::printf("- N = %zu, M = %zu non-crossing segments, %zu + %zu crossing segments, base seed %llu\n", o.n,
               o.segments, random_crossing, concurrent, static_cast<unsigned long long>(o.seed));
-  std::printf("- gqmesh: gq::Triangulation::build(points, segments, &report), gq::validate() on the first "
-              "repetition\n");
+  std::printf("- gqmesh: gq::Triangulation::build(points, segments, &report) and round_to_doubles() (timed "
+              "together), gq::validate() on the first repetition\n");
   std::printf("- CGAL Delaunay: Delaunay_triangulation_2<Epick>, dt.insert(first, last)\n");
   std::printf("- CGAL CDT: Constrained_Delaunay_triangulation_2<K, Default, Itag>, insert_constraints(points, "
               "index pairs)\n");

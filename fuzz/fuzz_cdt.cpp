@@ -50,6 +50,12 @@ double nudge(double x, int k) {
   return x;
 }
 
+// Orientation of two mesh vertices (exact points: crossings may be rational) and a double point.
+gq::Sign orient_at(const gq::Triangulation& t, gq::VertexId a, gq::VertexId b, const Point2& p) {
+  const gq::ExactPoint2 ea = t.exact_point(a), eb = t.exact_point(b);
+  return gq::orientation(gq::PointRef2(ea), gq::PointRef2(eb), gq::PointRef2(p));
+}
+
 double grid_value(gq::fuzz::ByteReader& in, double scale, double offset) {
   return (static_cast<double>(in.s8() % 16) + offset) * scale;
 }
@@ -237,14 +243,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (!t.is_real(r.triangle)) fail("travel reached a non-triangle", "", pts, segs);
             const gq::TriangleId tr = r.triangle;
             for (gq::CornerId c = 3 * tr; c < 3 * tr + 3; ++c)
-              if (gq::orientation(t.point(t.vertex(gq::Triangulation::next(c))), t.point(t.vertex(gq::Triangulation::prev(c))), d) ==
-                  gq::Sign::negative)
+              if (orient_at(t, t.vertex(gq::Triangulation::next(c)), t.vertex(gq::Triangulation::prev(c)), d) == gq::Sign::negative)
                 fail("travel's triangle does not contain the destination", "", pts, segs);
           } else {
             if (r.corner == gq::no_index || !t.is_real(r.corner / 3)) fail("travel blocked without an edge", "", pts, segs);
-            const Point2 x = t.point(t.vertex(gq::Triangulation::next(r.corner))), y = t.point(t.vertex(gq::Triangulation::prev(r.corner)));
             // The blocking edge separates the destination from the triangle's side, or d is beyond it.
-            const gq::Sign sd = gq::orientation(x, y, d);
+            const gq::Sign sd =
+                orient_at(t, t.vertex(gq::Triangulation::next(r.corner)), t.vertex(gq::Triangulation::prev(r.corner)), d);
             if (sd != gq::Sign::negative) fail("travel blocked by an edge the destination is not beyond", "", pts, segs);
           }
           what = "travel";
@@ -257,8 +262,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           const gq::TriangleId tr = t.locate(q);
           if (tr != gq::no_index) {
             for (gq::CornerId c = 3 * tr; c < 3 * tr + 3; ++c)
-              if (gq::orientation(t.point(t.vertex(gq::Triangulation::next(c))), t.point(t.vertex(gq::Triangulation::prev(c))), q) ==
-                  gq::Sign::negative)
+              if (orient_at(t, t.vertex(gq::Triangulation::next(c)), t.vertex(gq::Triangulation::prev(c)), q) == gq::Sign::negative)
                 fail("locate's triangle does not contain the point", "", pts, segs);
           }
           what = "locate";
@@ -272,6 +276,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const gq::ValidationReport v = gq::validate(t);
       if (!v.ok()) fail(("invalid after " + what).c_str(), v.summary(), pts, segs);
     }
+  }
+
+  // What would be written: every vertex a double, still a valid CDT, nothing lost.
+  try {
+    const gq::RoundingReport r = t.round_to_doubles();
+    if (t.has_exact_vertices()) fail("exact vertices left after round_to_doubles", "", pts, segs);
+    const gq::ValidationReport v = gq::validate(t);
+    if (!v.ok()) fail("invalid after round_to_doubles", v.summary(), pts, segs);
+    for (std::size_t i = 0; i < n; ++i) {
+      const gq::VertexId u = t.input_vertex(i);
+      if (!t.is_live(u) || !(t.point(u) == pts[i])) fail("an input vertex moved or vanished in rounding", "", pts, segs);
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      const gq::VertexId a = t.input_vertex(segs[i][0]), b = t.input_vertex(segs[i][1]);
+      if (a == b) continue;
+      const auto chain = t.segment_chain(static_cast<gq::SegmentId>(i));
+      if (chain.size() < 2 || chain.front() != a || chain.back() != b) fail("segment chain broken by rounding", "", pts, segs);
+    }
+    (void)r;
+  } catch (const std::exception& err) {
+    fail("round_to_doubles threw", err.what(), pts, segs);
   }
   return 0;
 }

@@ -4,6 +4,7 @@ add_library(gq_mesher
   src/spatial_sort.cpp
   src/segments.cpp
   src/remove.cpp
+  src/rounding.cpp
   src/travel.cpp
   src/validate.cpp
   src/domain.cpp)

@@ -17,12 +17,16 @@
 #include <gq/mesher/validate.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <functional>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <unordered_map>
 
 #include <unistd.h>
@@ -154,11 +158,7 @@ class OutputFiles {
     if (committed_) return;
     for (const auto& p : written_) std::remove(p.c_str());
   }
-  template <class Write>
-  void write(const std::string& path, Write&& w) {
-    w(path);
-    written_.push_back(path);
-  }
+  void add(const std::string& path) { written_.push_back(path); }
   void commit() { committed_ = true; }
   const std::vector<std::string>& paths() const { return written_; }
 
@@ -260,6 +260,10 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     throw InputError(source, line, item, colon == std::string::npos ? what : what.substr(colon + 2));
   }
   const double t_build = seconds_since(t_build0);
+  // What is written is doubles: exact crossing vertices go to doubles (repaired where needed).
+  const auto t_round0 = std::chrono::steady_clock::now();
+  const RoundingReport rounding = tr.round_to_doubles();
+  const double t_round = seconds_since(t_round0);
   for (const auto& w : report.warnings) std::cerr << "gqmesh: warning: " << in_path << ": " << w << '\n';
   if (tr.real_triangle_count() == 0)
     std::cerr << "gqmesh: warning: " << in_path << ": all vertices are collinear (or fewer than three): no triangle\n";
@@ -407,12 +411,15 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     mesh.regions = input.regions;
   }
 
-  const double t_mesh = seconds_since(t_build0);
   if (sw.check) {
     const ValidationReport v = validate(tr);
     if (!v.ok()) throw Error("the triangulation failed validation:\n" + v.summary());
     say("Checked: the triangulation is valid (exact).");
   }
+  // Everything to write is in `mesh` now: release the triangulation first (less memory at the peak).
+  const std::size_t mesh_vertices = tr.live_vertex_count();
+  tr = Triangulation();
+  const double t_mesh = seconds_since(t_build0);
 
   // Write.
   const auto t_write0 = std::chrono::steady_clock::now();
@@ -420,16 +427,42 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   wopt.first_index = sw.zero_based ? 0 : 1;
   wopt.generated_by = sw.command_line;
   const std::string out = output_base(base, sw.no_iteration);
+  // The files are independent: format and write them on two threads (the .node and .ele of a big
+  // mesh take about as long each). Messages come first, in order; on an error the first failing
+  // file's error (in this order) is reported and every file this run wrote is removed.
+  std::vector<std::pair<std::string, std::function<void(const std::string&)>>> jobs;
+  if (!sw.no_node) jobs.emplace_back(out + ".node", [&](const std::string& p) { io::write_node(p, mesh, wopt); });
+  if (!sw.no_ele) jobs.emplace_back(out + ".ele", [&](const std::string& p) { io::write_ele(p, mesh, wopt); });
+  if (sw.poly && !sw.no_poly) jobs.emplace_back(out + ".poly", [&](const std::string& p) { io::write_poly(p, mesh, wopt); });
+  if (sw.edges) jobs.emplace_back(out + ".edge", [&](const std::string& p) { io::write_edge(p, mesh, wopt); });
+  if (sw.neighbors) jobs.emplace_back(out + ".neigh", [&](const std::string& p) { io::write_neigh(p, mesh, wopt); });
+  if (!sw.svg.empty()) jobs.emplace_back(sw.svg, [&](const std::string& p) { io::write_svg(p, mesh); });
+  if (!sw.vtk.empty()) jobs.emplace_back(sw.vtk, [&](const std::string& p) { io::write_vtk(p, mesh); });
+  if (!sw.msh.empty()) jobs.emplace_back(sw.msh, [&](const std::string& p) { io::write_msh(p, mesh); });
+  if (!sw.obj.empty()) jobs.emplace_back(sw.obj, [&](const std::string& p) { io::write_obj(p, mesh, sw.command_line); });
+  for (const auto& job : jobs) say("Writing " + job.first + ".");
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::atomic<std::size_t> next_job{0};
+  auto worker = [&] {
+    for (std::size_t i; (i = next_job.fetch_add(1)) < jobs.size();) {
+      try {
+        jobs[i].second(jobs[i].first);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  {
+    std::thread helper;
+    if (jobs.size() > 1) helper = std::thread(worker);
+    worker();
+    if (helper.joinable()) helper.join();
+  }
   OutputFiles files;
-  if (!sw.no_node) files.write(out + ".node", [&](const std::string& p) { say("Writing " + p + "."); io::write_node(p, mesh, wopt); });
-  if (!sw.no_ele) files.write(out + ".ele", [&](const std::string& p) { say("Writing " + p + "."); io::write_ele(p, mesh, wopt); });
-  if (sw.poly && !sw.no_poly) files.write(out + ".poly", [&](const std::string& p) { say("Writing " + p + "."); io::write_poly(p, mesh, wopt); });
-  if (sw.edges) files.write(out + ".edge", [&](const std::string& p) { say("Writing " + p + "."); io::write_edge(p, mesh, wopt); });
-  if (sw.neighbors) files.write(out + ".neigh", [&](const std::string& p) { say("Writing " + p + "."); io::write_neigh(p, mesh, wopt); });
-  if (!sw.svg.empty()) files.write(sw.svg, [&](const std::string& p) { say("Writing " + p + "."); io::write_svg(p, mesh); });
-  if (!sw.vtk.empty()) files.write(sw.vtk, [&](const std::string& p) { say("Writing " + p + "."); io::write_vtk(p, mesh); });
-  if (!sw.msh.empty()) files.write(sw.msh, [&](const std::string& p) { say("Writing " + p + "."); io::write_msh(p, mesh); });
-  if (!sw.obj.empty()) files.write(sw.obj, [&](const std::string& p) { say("Writing " + p + "."); io::write_obj(p, mesh, sw.command_line); });
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (!errors[i]) files.add(jobs[i].first);
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
   files.commit();
   const double t_write = seconds_since(t_write0);
 
@@ -438,7 +471,7 @@ int run_triangulate(const std::vector<std::string_view>& args) {
               << "  Input vertices: " << n_in << "\n"
               << "  Input segments: " << input.segments.size() << "\n"
               << "  Input holes: " << input.holes.size() << "\n\n"
-              << "  Mesh vertices: " << tr.live_vertex_count() << "\n"
+              << "  Mesh vertices: " << mesh_vertices << "\n"
               << "  Mesh triangles: " << mesh.triangles.size() << "\n"
               << "  Constrained edges: " << mesh.segments.size() << "\n";
     if (report.duplicate_vertices > 0) std::cout << "  Duplicate vertices merged: " << report.duplicate_vertices << "\n";
@@ -446,10 +479,14 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     if (report.duplicate_segments > 0) std::cout << "  Repeated segments: " << report.duplicate_segments << "\n";
     if (report.vertices_on_segments > 0) std::cout << "  Vertices on segments (segments split): " << report.vertices_on_segments << "\n";
     if (report.overlapping_segments > 0) std::cout << "  Edges shared by overlapping segments: " << report.overlapping_segments << "\n";
-    if (report.crossings > 0)
-      std::cout << "  Segment crossings inserted: " << report.crossings << " (largest distance of a constructed vertex from its segment: "
-                << report.max_chain_deviation << ")\n";
-    std::cout << "\n  Read: " << t_read << " s, triangulate: " << t_build << " s, output data: " << (t_mesh - t_build)
+    if (report.crossings > 0) {
+      std::cout << "  Segment crossings inserted: " << report.crossings << " (exact; " << rounding.rounded
+                << " rounded to the nearest double, " << rounding.displaced << " to a double nearby, " << rounding.merged
+                << " merged into a neighbour;\n    largest distance of a written crossing vertex from its exact point: "
+                << rounding.max_displacement << ")\n";
+    }
+    std::cout << "\n  Read: " << t_read << " s, triangulate: " << t_build << " s, round: " << t_round
+              << " s, output data: " << (t_mesh - t_build - t_round)
               << " s, write: " << t_write << " s, total: " << seconds_since(t_start) << " s\n";
   }
   return 0;

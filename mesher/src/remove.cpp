@@ -110,7 +110,7 @@ void Triangulation::remove(VertexId v) {
       for (std::size_t j = nxt[nxt[i]]; j != prv[i] && clear; j = nxt[j]) {
         clear = !inside_or_on(a, b, c, w[j]);
         if (clear && empty && remaining <= 32)
-          empty = incircle(points_[a], points_[b], points_[c], points_[w[j]]) != Sign::positive;
+          empty = Impl::in_circle_sign(*this, a, b, c, w[j]) != Sign::positive;
       }
       if (!clear) continue;
       if (fallback == k0) fallback = i;
@@ -132,8 +132,12 @@ VertexId Triangulation::split(CornerId c, int num, int den) {
     throw Error("split: corner " + std::to_string(c) + " does not face a constrained edge");
   if (!(den > 0 && num > 0 && num < den)) throw Error("split: the fraction must lie strictly between 0 and 1");
   const VertexId a = tv_[next(c)], b = tv_[prev(c)];
-  const Approx2 m = split_point(Segment2{points_[a], points_[b]}, num, den);
-  return split_at(c, m.point);
+  const PointRef2 pa = Impl::ref(*this, a), pb = Impl::ref(*this, b);
+  if (!pa.is_exact() && !pb.is_exact()) return split_at(c, split_point(Segment2{points_[a], points_[b]}, num, den).point);
+  // An exact endpoint (a crossing): the double nearest to the exact point of the edge.
+  const Rational f = Rational(num) / Rational(den);
+  const ExactPoint2 m(pa.rx() + f * (pb.rx() - pa.rx()), pa.ry() + f * (pb.ry() - pa.ry()));
+  return split_at(c, m.rounded());
 }
 
 VertexId Triangulation::split_at(CornerId c, const Point2& p) {
@@ -141,9 +145,13 @@ VertexId Triangulation::split_at(CornerId c, const Point2& p) {
     throw Error("split_at: corner " + std::to_string(c) + " does not face a constrained edge");
   if (!is_finite(p)) throw InputError("<input>", 0, "split point", "non-finite coordinate (NaN or Inf)");
   const VertexId a = tv_[next(c)], b = tv_[prev(c)];
-  if (p == points_[a] || p == points_[b])
+  if ((!Impl::ref(*this, a).is_exact() && p == points_[a]) || (!Impl::ref(*this, b).is_exact() && p == points_[b]))
     throw Error("split: the split point coincides with an endpoint (the edge is too short to split)");
   const std::vector<SegmentId> segs = labels_[edge_label_[c]];
+  // A split point that is a vertex already (an edge of an ulp or so, between crossing vertices):
+  // refused like one that is an endpoint.
+  if (Impl::locate(*this, p, hint_, walk_rng_).kind == Location::on_vertex)
+    throw Error("split: the split point is an existing vertex (the edge is too short to split)");
   const VertexId v = Impl::insert_point(*this, p, VertexKind::split);
   // On the edge exactly: the insertion split it and both halves carry its segments. Otherwise the
   // edge is still there: reroute its segments through v.

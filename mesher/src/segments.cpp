@@ -4,8 +4,10 @@
 // holds the direction of b tells what comes next: b itself (the edge exists: label it), a vertex on
 // the open segment (label that edge, continue from the vertex), or an edge crossed by the segment.
 // The crossed edges are collected walking toward b until b or a vertex on the segment; if one of them
-// is constrained, the two segments cross: their crossing point is inserted (rounded to the nearest
-// double), and both are rerouted through it as new pieces of the work list. Otherwise the crossed
+// is constrained, the two segments cross: their exact crossing point is inserted on that edge
+// (which splits it), and the piece goes on from there. Crossing vertices are kept exactly (see
+// rounding.cpp), so every piece lies exactly on its segment and each pair of segments crosses at
+// most once: insertion always ends. Otherwise the crossed
 // edges are flipped away (Sloan 1993: flip any crossed edge whose quadrilateral is convex until none
 // crosses), the new edge is labelled, and the edges the flips created are made Delaunay again by
 // Lawson's flips. Every test is exact.
@@ -36,16 +38,18 @@ struct Piece {
   SegmentId s;
 };
 
-// Whether p lies strictly between a and b in the direction of the segment A -> B (exact): its
-// projection on that direction is strictly between theirs (a and b in either order).
-bool strictly_ahead(const Point2& p, const Point2& a, const Point2& b, const Point2& A, const Point2& B) {
-  const Rational dx = to_rational(B.x) - to_rational(A.x), dy = to_rational(B.y) - to_rational(A.y);
-  const Rational px = to_rational(p.x), py = to_rational(p.y);
-  const Rational from_a = (px - to_rational(a.x)) * dx + (py - to_rational(a.y)) * dy;
-  const Rational from_b = (px - to_rational(b.x)) * dx + (py - to_rational(b.y)) * dy;
-  return (from_a > 0 && from_b < 0) || (from_a < 0 && from_b > 0);
+// The crossing point of the lines a b and x y (pre: they cross), exactly:
+// a + t (b - a) with t = cross(x - a, y - x) / cross(b - a, y - x).
+ExactPoint2 crossing_point(PointRef2 a, PointRef2 b, PointRef2 x, PointRef2 y) {
+  const Rational ax = a.rx(), ay = a.ry();
+  const Rational dx = b.rx() - ax, dy = b.ry() - ay;
+  const Rational ex = y.rx() - x.rx(), ey = y.ry() - x.ry();
+  const Rational fx = x.rx() - ax, fy = x.ry() - ay;
+  const Rational den = dx * ey - dy * ex;
+  if (den == 0) throw Error("insert_segment: parallel pieces cross (internal error)");
+  const Rational t = (fx * ey - fy * ex) / den;
+  return ExactPoint2(ax + t * dx, ay + t * dy);
 }
-
 
 }  // namespace
 
@@ -58,8 +62,6 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
   std::deque<std::pair<VertexId, VertexId>> queue;
   std::vector<std::pair<VertexId, VertexId>> created;
   std::vector<CornerId> legal;
-  // Segments that were routed through an existing vertex: only they can have a detour to remove.
-  std::set<SegmentId> touched;
 
   while (!work.empty()) {
     if (++guard > limit)
@@ -69,8 +71,6 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     const VertexId a = piece.a, b = piece.b;
     const SegmentId s = piece.s;
     if (a == b) continue;
-    const Point2& pa = tr.points_[a];
-    const Point2& pb = tr.points_[b];
 
     // Step 1: the wedge at a that holds b.
     CornerId exit = no_index;  // the corner facing the first crossed edge
@@ -92,14 +92,14 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
             break;
           }
           const Sign ox = orient(tr, a, x, b), oy = orient(tr, a, y, b);
-          if (ox == Sign::zero && strictly_between(pa, tr.points_[x], pb)) {
+          if (ox == Sign::zero && strictly_between(ref(tr, a), ref(tr, x), ref(tr, b))) {
             if (report != nullptr && s == s0 && tr.kinds_[x] == VertexKind::input) ++report->vertices_on_segments;
             add_segment_to_edge(tr, prev(c), s, report);
             work.push_back({x, b, s});
             done = true;
             break;
           }
-          if (oy == Sign::zero && strictly_between(pa, tr.points_[y], pb)) {
+          if (oy == Sign::zero && strictly_between(ref(tr, a), ref(tr, y), ref(tr, b))) {
             if (report != nullptr && s == s0 && tr.kinds_[y] == VertexKind::input) ++report->vertices_on_segments;
             add_segment_to_edge(tr, next(c), s, report);
             work.push_back({y, b, s});
@@ -148,66 +148,18 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     }
 
     if (crossing) {
-      // The piece a -> b crosses the constrained edge x - y. The new vertex is the double nearest to
-      // the crossing of the two input segments, when they cross properly and that double is not a
-      // vertex yet (so in general position every crossing vertex is the rounded exact crossing).
-      // Otherwise it is the rounded crossing of the two pieces: an input crossing that rounds onto
-      // an existing vertex may lie behind a piece, and rerouting through it would go back and forth
-      // between nearly concurrent segments without end. The first rule applies at most once per pair
-      // of segments, so it cannot cycle either.
+      // The piece a -> b crosses the constrained edge x - y at a point inside both (x and y are on
+      // either side of a -> b, and the walk from a met x - y before b). Every piece lies exactly on
+      // its segment, so this is the exact crossing of the two segments; it becomes a vertex (exact,
+      // see round_to_doubles()) on the edge, which insert_at splits with its labels.
       const VertexId x = tr.tv_[next(c)], y = tr.tv_[prev(c)];
-      const std::vector<SegmentId> others = tr.labels_[tr.edge_label_[c]];
-      std::optional<Approx2> cp;
-      bool is_new = false;
-      VertexId v = no_index;
-      {
-        const auto& es = tr.segment_ends_[s];
-        const auto& et = tr.segment_ends_[others.front()];
-        const Segment2 ss{tr.points_[es[0]], tr.points_[es[1]]}, st{tr.points_[et[0]], tr.points_[et[1]]};
-        if (classify(ss, st).relation == SegmentRelation::proper_crossing) {
-          cp = intersection(ss, st);
-          // ... and strictly inside both pieces along their segments' directions, so the chains stay
-          // in order along their segments.
-          if (cp && strictly_ahead(cp->point, pa, pb, ss.a, ss.b) &&
-              strictly_ahead(cp->point, tr.points_[x], tr.points_[y], st.a, st.b)) {
-            const Location loc = locate(tr, cp->point, tr.hint_, tr.walk_rng_);
-            if (loc.kind != Location::on_vertex && loc.kind != Location::outside) {
-              v = insert_at(tr, cp->point, loc, VertexKind::crossing);
-              is_new = true;
-            }
-          }
-        }
-      }
-      if (v == no_index) {
-        cp = intersection(Segment2{pa, pb}, Segment2{tr.points_[x], tr.points_[y]});
-        if (!cp) throw Error("insert_segment: crossing without a crossing point (internal error)");
-        v = insert_point(tr, cp->point, VertexKind::crossing, &is_new);
-      }
-      if (report != nullptr && is_new) {
-        ++report->crossings;
-        report->max_crossing_rounding = std::max(report->max_crossing_rounding, cp->error);
-      }
-      if (v != x && v != y) {
-        CornerId e = tr.find_edge(x, y);
-        if (e == no_index) e = tr.find_edge(y, x);
-        if (e != no_index && tr.is_constrained(e)) {
-          // v is off the edge: reroute the crossed constraint through v.
-          const std::vector<SegmentId> segs = tr.labels_[tr.edge_label_[e]];
-          clear_edge_label(tr, e);
-          // The edge shielded its far side from v's insertion: restore the Delaunay property there.
-          legal.assign({e, tr.opp_[e]});
-          legalize(tr, legal);
-          for (const SegmentId t : segs) {
-            work.push_back({v, y, t});
-            work.push_back({x, v, t});
-            if (!is_new) touched.insert(t);
-          }
-        }
-      }
-      if (!is_new) {
-        touched.insert(s);
-        for (const SegmentId t : others) touched.insert(t);
-      }
+      const ExactPoint2 cp = crossing_point(ref(tr, a), ref(tr, b), ref(tr, x), ref(tr, y));
+      Location loc;
+      loc.kind = Location::on_edge;
+      loc.triangle = tri(c);
+      loc.corner = c;
+      const VertexId v = insert_at(tr, cp, loc, VertexKind::crossing);
+      if (report != nullptr) ++report->crossings;
       work.push_back({v, b, s});
       work.push_back({a, v, s});
       continue;
@@ -248,9 +200,6 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     legalize(tr, legal);
     if (end != b) work.push_back({end, b, s});
   }
-  // Rerouting through rounded crossing points can leave a segment's labelled edges with a detour
-  // that doubles back (a -> v -> w -> v -> b). Keep one simple path per segment.
-  for (const SegmentId t : touched) simplify_chain(tr, t);
 }
 
 void Impl::simplify_chain(Tr& tr, SegmentId s) {
@@ -411,8 +360,7 @@ Triangulation Triangulation::build(std::span<const Point2> points, std::span<con
     if (!first) {
       ++rep.duplicate_segments;
       warn("segment " + std::to_string(i) + " repeats segment " + std::to_string(it->second) + ": both share one chain");
-      // Label the earlier segment's chain, not a second walk along it: that chain may bend by an ulp
-      // at rounded crossings, and a new walk would cross it again and again.
+      // Label the earlier segment's chain (no second walk along it).
       const std::vector<VertexId> chain = tr.segment_chain(it->second);
       if (chain.size() >= 2 && chain.back() == tr.segment_ends_[it->second][1]) {
         const auto id = static_cast<SegmentId>(i);
@@ -427,19 +375,6 @@ Triangulation Triangulation::build(std::span<const Point2> points, std::span<con
       }
     }
     tr.insert_segment(a, b, static_cast<SegmentId>(i), &rep);
-  }
-  // How far the chains stray from their segments: the rounding of crossing points, compounded where a
-  // piece that was already rerouted is crossed again.
-  for (const SegmentId s : tr.segment_ids()) {
-    const auto [a, b] = tr.segment_ends_[s];
-    const Point2 pa = tr.points_[a], pb = tr.points_[b];
-    const Vector2 ab = pb - pa;
-    const double len = length(ab);
-    for (const VertexId v : tr.segment_chain(s)) {
-      if (tr.kinds_[v] == VertexKind::input) continue;
-      const double dist = std::fabs(cross(ab, tr.points_[v] - pa)) / len;
-      rep.max_chain_deviation = std::max(rep.max_chain_deviation, dist);
-    }
   }
   const std::size_t total = rep.duplicate_vertices + rep.zero_length_segments + rep.duplicate_segments;
   if (total > rep.warnings.size() && rep.warnings.size() == max_warnings)

@@ -21,8 +21,8 @@ TravelResult Triangulation::travel(VertexId s0, const Point2& d) const {
   std::size_t restarts = 0;
   for (;;) {
     if (++restarts > points_.size() + 2) throw Error("travel: did not terminate (internal error)");
-    const Point2& ps = points_[s];
-    if (ps == d) {
+    const PointRef2 ps = Impl::ref(*this, s);
+    if (!ps.is_exact() && ps.plain() == d) {
       // The destination is the vertex: any real triangle at it.
       const CornerId start = vertex_corner_[s];
       CornerId c = start;
@@ -45,12 +45,12 @@ TravelResult Triangulation::travel(VertexId s0, const Point2& d) const {
       do {
         const VertexId x = tv_[next(c)], y = tv_[prev(c)];
         if (x != infinite_vertex && y != infinite_vertex) {
-          const Sign ox = orientation(ps, points_[x], d), oy = orientation(ps, points_[y], d);
+          const Sign ox = orientation(ps, Impl::ref(*this, x), d), oy = orientation(ps, Impl::ref(*this, y), d);
           const bool in_wedge = ox != Sign::negative && oy != Sign::positive;
           if (in_wedge) {
-            if (ox == Sign::zero && dot_sign(points_[x], ps, d) == Sign::positive) {
+            if (ox == Sign::zero && dot_sign(Impl::ref(*this, x), ps, d) == Sign::positive) {
               // Along the edge s - x: d before x (or at x) is in this triangle, else pass through x.
-              if (compare_squared_distance(ps, d, ps, points_[x]) != Sign::positive) {
+              if (compare_squared_distance(ps, d, ps, Impl::ref(*this, x)) != Sign::positive) {
                 result.reached = true;
                 result.triangle = Impl::tri(c);
                 return result;
@@ -58,8 +58,8 @@ TravelResult Triangulation::travel(VertexId s0, const Point2& d) const {
               through = x;
               break;
             }
-            if (oy == Sign::zero && dot_sign(points_[y], ps, d) == Sign::positive) {
-              if (compare_squared_distance(ps, d, ps, points_[y]) != Sign::positive) {
+            if (oy == Sign::zero && dot_sign(Impl::ref(*this, y), ps, d) == Sign::positive) {
+              if (compare_squared_distance(ps, d, ps, Impl::ref(*this, y)) != Sign::positive) {
                 result.reached = true;
                 result.triangle = Impl::tri(c);
                 return result;
@@ -68,7 +68,7 @@ TravelResult Triangulation::travel(VertexId s0, const Point2& d) const {
               break;
             }
             if (ox == Sign::positive && oy == Sign::negative) {
-              if (orientation(points_[x], points_[y], d) != Sign::negative) {
+              if (orientation(Impl::ref(*this, x), Impl::ref(*this, y), d) != Sign::negative) {
                 result.reached = true;
                 result.triangle = Impl::tri(c);
                 return result;
@@ -95,8 +95,8 @@ TravelResult Triangulation::travel(VertexId s0, const Point2& d) const {
         for (CornerId k = 3 * Impl::tri(c); k < 3 * Impl::tri(c) + 3; ++k) {
           if (tv_[k] != infinite_vertex) continue;
           const CornerId inner = opp_[k];
-          const Point2& x = points_[tv_[next(inner)]];
-          const Point2& y = points_[tv_[prev(inner)]];
+          const PointRef2 x = Impl::ref(*this, tv_[next(inner)]);
+          const PointRef2 y = Impl::ref(*this, tv_[prev(inner)]);
           if (orientation(x, y, d) == Sign::negative) {
             result.corner = inner;
             return result;
@@ -122,13 +122,13 @@ TravelResult Triangulation::travel(VertexId s0, const Point2& d) const {
       const VertexId x = tv_[next(c)], y = tv_[prev(c)];
       // The triangle across is (z, y, x); d is beyond x -> y (left of y -> x), so it is inside the
       // closed triangle iff it is not right of z -> y nor of x -> z.
-      if (orientation(points_[z], points_[y], d) != Sign::negative &&
-          orientation(points_[x], points_[z], d) != Sign::negative) {
+      if (orientation(Impl::ref(*this, z), Impl::ref(*this, y), d) != Sign::negative &&
+          orientation(Impl::ref(*this, x), Impl::ref(*this, z), d) != Sign::negative) {
         result.reached = true;
         result.triangle = Impl::tri(o);
         return result;
       }
-      const Sign oz = orientation(ps, d, points_[z]);
+      const Sign oz = orientation(ps, d, Impl::ref(*this, z));
       if (oz == Sign::zero) {
         s = z;  // the sight line passes through z (d is beyond it)
         break;

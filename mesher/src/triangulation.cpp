@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 
 #include "detail/triangulation_impl.hpp"
@@ -112,7 +113,7 @@ void Impl::add_segment_to_edge(Tr& tr, CornerId c, SegmentId s, BuildReport* rep
 // ---------------------------------------------------------------------------------------------
 // Geometric tests with ghosts
 
-bool Impl::in_ghost_circle(const Tr& tr, VertexId a, VertexId b, VertexId c, const Point2& p) {
+bool Impl::in_ghost_circle(const Tr& tr, VertexId a, VertexId b, VertexId c, PointRef2 p) {
   // Ghost (u, w, infinite) in counterclockwise order: its circle is the open half-plane left of
   // u -> w together with the open segment uw.
   VertexId u, w;
@@ -126,18 +127,16 @@ bool Impl::in_ghost_circle(const Tr& tr, VertexId a, VertexId b, VertexId c, con
     u = a;
     w = b;
   }
-  const Sign o = orientation(tr.points_[u], tr.points_[w], p);
+  const Sign o = orientation(ref(tr, u), ref(tr, w), p);
   if (o == Sign::positive) return true;
-  return o == Sign::zero && strictly_between(tr.points_[u], p, tr.points_[w]);
+  return o == Sign::zero && strictly_between(ref(tr, u), p, ref(tr, w));
 }
 
 bool Impl::edge_is_illegal(const Tr& tr, CornerId c) {
   const CornerId o = tr.opp_[c];
   const TriangleId t = tri(c), u = tri(o);
   if (is_ghost(tr, t) || is_ghost(tr, u)) return false;
-  const VertexId q = tr.tv_[o];
-  return incircle(tr.points_[tr.tv_[3 * t]], tr.points_[tr.tv_[3 * t + 1]], tr.points_[tr.tv_[3 * t + 2]],
-                  tr.points_[q]) == Sign::positive;
+  return in_circle_sign(tr, tr.tv_[3 * t], tr.tv_[3 * t + 1], tr.tv_[3 * t + 2], tr.tv_[o]) == Sign::positive;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -194,7 +193,8 @@ void Impl::legalize(Tr& tr, std::vector<CornerId>& stack) {
 // Point location: a stochastic visibility walk (it terminates in every triangulation, Delaunay or
 // not, with probability 1; the random source is a fixed-seed xorshift, so runs are reproducible).
 
-Location Impl::locate(const Tr& tr, const Point2& p, CornerId start, std::uint64_t& rng) {
+template <class P>
+Location Impl::locate(const Tr& tr, const P& p, CornerId start, std::uint64_t& rng) {
   Location loc;
   if (tr.real_triangles_ == 0) return loc;
   TriangleId t = start == no_index ? no_index : tri(start);
@@ -293,6 +293,7 @@ Location Impl::locate(const Tr& tr, const Point2& p, CornerId start, std::uint64
 VertexId Impl::add_vertex(Tr& tr, const Point2& p, VertexKind kind) {
   if (tr.points_.size() >= infinite_vertex - 1) throw Error("triangulation: too many vertices for 32-bit indices");
   tr.points_.push_back(p);
+  if (!tr.exact_index_.empty()) tr.exact_index_.push_back(no_index);
   tr.kinds_.push_back(kind);
   tr.vertex_corner_.push_back(no_index);
   ++tr.live_vertices_;
@@ -307,7 +308,29 @@ struct BoundaryEdge {
 };
 }  // namespace
 
-VertexId Impl::insert_at(Tr& tr, const Point2& p, const Location& loc, VertexKind kind, VertexId existing) {
+void Impl::set_exact(Tr& tr, VertexId v, const ExactPoint2& p) {
+  if (p.is_representable()) return;
+  if (tr.exact_index_.empty()) tr.exact_index_.assign(tr.points_.size(), no_index);
+  if (tr.exact_index_[v] != no_index) {
+    tr.exact_[tr.exact_index_[v]] = p;
+    return;
+  }
+  tr.exact_index_[v] = static_cast<std::uint32_t>(tr.exact_.size());
+  tr.exact_.push_back(p);
+  ++tr.exact_count_;
+}
+
+void Impl::clear_exact(Tr& tr, VertexId v) {
+  if (tr.exact_index_.empty() || tr.exact_index_[v] == no_index) return;
+  tr.exact_index_[v] = no_index;
+  if (--tr.exact_count_ == 0) {
+    tr.exact_index_.clear();
+    tr.exact_.clear();
+  }
+}
+
+template <class P>
+VertexId Impl::insert_at(Tr& tr, const P& p, const Location& loc, VertexKind kind, VertexId existing) {
   // Seeds: the located triangle, and across the edge for a point on an edge.
   const TriangleId t0 = loc.triangle;
   CornerId split_corner = no_index;  // on a constrained edge: that edge is split, not a wall
@@ -363,7 +386,15 @@ VertexId Impl::insert_at(Tr& tr, const Point2& p, const Location& loc, VertexKin
     if (boundary[j].b != boundary[j + 1 == m ? 0 : j + 1].a)
       throw Error("triangulation: cavity is not a disk (internal error)");
 
-  const VertexId v = existing != no_index ? existing : add_vertex(tr, p, kind);
+  VertexId v = existing;
+  if (v == no_index) {
+    if constexpr (std::is_same_v<P, ExactPoint2>) {
+      v = add_vertex(tr, p.rounded(), kind);
+      set_exact(tr, v, p);
+    } else {
+      v = add_vertex(tr, p, kind);
+    }
+  }
   static thread_local std::vector<TriangleId> slots;
   slots.clear();
   for (std::size_t j = 0; j < m; ++j) {
@@ -414,6 +445,11 @@ VertexId Impl::insert_at(Tr& tr, const Point2& p, const Location& loc, VertexKin
     }
   return v;
 }
+
+template Location Impl::locate<Point2>(const Tr&, const Point2&, CornerId, std::uint64_t&);
+template Location Impl::locate<ExactPoint2>(const Tr&, const ExactPoint2&, CornerId, std::uint64_t&);
+template VertexId Impl::insert_at<Point2>(Tr&, const Point2&, const Location&, VertexKind, VertexId);
+template VertexId Impl::insert_at<ExactPoint2>(Tr&, const ExactPoint2&, const Location&, VertexKind, VertexId);
 
 VertexId Impl::insert_pending(Tr& tr, const Point2& p, VertexKind kind) {
   // Duplicates among the pending points.

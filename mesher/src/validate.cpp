@@ -52,6 +52,28 @@ ValidationReport TriangulationAccess::run(const Triangulation& tr, const Validat
     problem("storage arrays have inconsistent sizes");
     return rep;
   }
+  if (tr.exact_count_ != 0) {
+    if (tr.exact_index_.size() != n) {
+      problem("the exact-point index has " + str(tr.exact_index_.size()) + " entries for " + str(n) + " vertices");
+      return rep;
+    }
+    std::size_t exact = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      const std::uint32_t i = tr.exact_index_[v];
+      if (i == no_index) continue;
+      ++exact;
+      if (i >= tr.exact_.size()) {
+        problem("vertex " + str(v) + " has a bad exact-point index");
+        continue;
+      }
+      if (tr.kinds_[v] != VertexKind::crossing) problem("vertex " + str(v) + " is exact but not a crossing vertex");
+      if (tr.exact_[i].is_representable() || !(tr.exact_[i].rounded() == tr.points_[v]))
+        problem("exact vertex " + str(v) + ": its double is not the rounded exact point, or it is a double");
+    }
+    if (exact != tr.exact_count_) problem("exact vertex count " + str(tr.exact_count_) + " but " + str(exact) + " found");
+  } else if (!tr.exact_index_.empty() || !tr.exact_.empty()) {
+    problem("no exact vertex counted but exact storage is not empty");
+  }
   std::size_t live = 0;
   for (std::size_t v = 0; v < n; ++v) live += tr.kinds_[v] != VertexKind::removed;
   if (live != tr.live_vertices_) problem("live vertex count " + str(tr.live_vertices_) + " but " + str(live) + " live vertices");

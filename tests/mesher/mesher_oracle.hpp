@@ -508,11 +508,55 @@ inline double check_chains(const Triangulation& t, std::span<const Point2> point
   return worst;
 }
 
+/// The same checks in the doubles of point() (for a triangulation without exact vertices).
+inline void check_cdt_doubles(const Triangulation& t, std::span<const Point2> points, const SegmentList& segs,
+                              const std::string& what, double tolerance_ulps);
+
+/// mpq from the library's rational type.
+inline mpq_class q(const Rational& r) { return mpq_class(r.backend().data()); }
+
+/// With exact crossing vertices: every chain vertex lies exactly on its segment (mpq), strictly
+/// in order from the first endpoint to the second.
+inline void check_exact_chains(const Triangulation& t, std::span<const Point2> points, const SegmentList& segs,
+                               const std::string& what) {
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const auto chain = t.segment_chain(static_cast<SegmentId>(i));
+    if (chain.size() < 2) continue;  // check_chains() reports it
+    const Point2 pa = points[segs[i][0]], pb = points[segs[i][1]];
+    const mpq_class dx = q(pb.x) - q(pa.x), dy = q(pb.y) - q(pa.y);
+    mpq_class last = -1;
+    for (const VertexId v : chain) {
+      const ExactPoint2 e = t.exact_point(v);
+      const mpq_class ex = q(e.x()) - q(pa.x), ey = q(e.y()) - q(pa.y);
+      if (dx * ey - dy * ex != 0) BOOST_ERROR(what << ": segment " << i << ": chain vertex " << v << " is not exactly on it");
+      const mpq_class proj = ex * dx + ey * dy;
+      if (!(proj > last)) BOOST_ERROR(what << ": segment " << i << ": chain not strictly in order at vertex " << v);
+      last = proj;
+    }
+  }
+}
+
 /// The exact checks of a CDT: validate(); every real triangle counterclockwise (mpq); every live
 /// vertex in a triangle; every unconstrained interior edge locally Delaunay (mpq); every constrained
-/// edge part of some segment's chain; every input point a vertex at its coordinates.
+/// edge part of some segment's chain; every input point a vertex at its coordinates. A triangulation
+/// with exact crossing vertices is validated as it is, its chains checked to lie exactly on their
+/// segments, and the checks in doubles run on a copy after round_to_doubles().
 inline void check_cdt_exact(const Triangulation& t, std::span<const Point2> points, const SegmentList& segs,
                             const std::string& what, double tolerance_ulps = 4.0) {
+  if (!t.has_exact_vertices()) {
+    check_cdt_doubles(t, points, segs, what, tolerance_ulps);
+    return;
+  }
+  check_valid(t, what + " (exact)");
+  check_exact_chains(t, points, segs, what + " (exact)");
+  Triangulation r = t;
+  r.round_to_doubles();
+  BOOST_CHECK(!r.has_exact_vertices());
+  check_cdt_doubles(r, points, segs, what + " (rounded)", tolerance_ulps);
+}
+
+inline void check_cdt_doubles(const Triangulation& t, std::span<const Point2> points, const SegmentList& segs,
+                              const std::string& what, double tolerance_ulps) {
   check_valid(t, what);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const VertexId v = t.input_vertex(i);

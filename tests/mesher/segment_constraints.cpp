@@ -154,6 +154,12 @@ BOOST_AUTO_TEST_CASE(random_segment_crossings_match_an_exact_count) {
         continue;
       }
       BOOST_CHECK(t.kind(it->second) == VertexKind::crossing);
+      // The vertex is the exact crossing itself (mpq, independent of the library's arithmetic).
+      {
+        const ExactPoint2 e = t.exact_point(it->second);
+        BOOST_CHECK_MESSAGE(q(e.x()) == x.x.first && q(e.y()) == x.x.second,
+                            what << ": crossing vertex of " << x.s << " and " << x.t << " is not the exact crossing");
+      }
       for (const std::size_t k : {x.s, x.t}) {
         const auto chain = t.segment_chain(static_cast<SegmentId>(k));
         BOOST_CHECK_MESSAGE(std::find(chain.begin(), chain.end(), it->second) != chain.end(),
@@ -167,8 +173,13 @@ BOOST_AUTO_TEST_CASE(random_segment_crossings_match_an_exact_count) {
     // The report's largest rounding (to the exact crossing of the pieces it was computed from) is
     // within half an ulp per coordinate of points in [-1, 1]^2, and not zero when something was
     // rounded.
-    BOOST_CHECK_LE(rep.max_crossing_rounding, 0x1p-53);
-    if (worst > 0) BOOST_CHECK_GT(rep.max_crossing_rounding, 0.0);
+    {
+      Triangulation r = t;
+      const RoundingReport rr = r.round_to_doubles();
+      BOOST_CHECK_LE(rr.max_displacement, 0x1p-53);
+      if (worst > 0) BOOST_CHECK_GT(rr.max_displacement, 0.0);
+      BOOST_CHECK_EQUAL(rr.displaced + rr.merged, 0u);
+    }
     // Each segment's chain has its crossings as its interior vertices.
     for (std::size_t s = 0; s < c.segments.size(); ++s) {
       std::size_t k = 0;
@@ -395,9 +406,18 @@ BOOST_AUTO_TEST_CASE(nearly_concurrent_segments) {
       continue;
     }
     BOOST_TEST_MESSAGE(what << ": " << exact << " exact proper crossings, report " << rep.crossings << ", "
-                            << count_kind(t, VertexKind::crossing) << " crossing vertices, max rounding "
-                            << rep.max_crossing_rounding);
+                            << count_kind(t, VertexKind::crossing) << " crossing vertices");
     check_cdt_exact(t, c.points, c.segments, what);
+    // Rounded for output: what the repair did, and how far it moved anything (a few ulps of 1).
+    {
+      Triangulation r = t;
+      const RoundingReport rr = r.round_to_doubles();
+      BOOST_TEST_MESSAGE(what << ": rounded " << rr.rounded << ", displaced " << rr.displaced << ", merged " << rr.merged
+                              << ", rebuilds " << rr.rebuilds << ", max displacement " << rr.max_displacement);
+      BOOST_CHECK_LE(rr.max_displacement, 8 * 0x1p-52);
+      BOOST_CHECK_EQUAL(r.live_vertex_count() + rr.merged, t.live_vertex_count());
+      if (perturb >= 1e-10) BOOST_CHECK_EQUAL(rr.displaced + rr.merged + rr.rebuilds, 0u);
+    }
     // "crossings: crossing points inserted": every one a new crossing vertex.
     BOOST_CHECK_MESSAGE(rep.crossings == count_kind(t, VertexKind::crossing),
                         what << ": BuildReport::crossings " << rep.crossings << " but " << count_kind(t, VertexKind::crossing)
@@ -462,7 +482,7 @@ BOOST_AUTO_TEST_CASE(integer_grid_of_crossing_segments) {
     const auto crossings = static_cast<std::size_t>((n - 1) * (n - 1));
     BOOST_CHECK_EQUAL(rep.crossings, crossings);
     BOOST_CHECK_EQUAL(count_kind(t, VertexKind::crossing), crossings);
-    BOOST_CHECK_EQUAL(rep.max_crossing_rounding, 0.0);
+    BOOST_CHECK(!t.has_exact_vertices());
     for (VertexId v = 0; v < t.vertex_count(); ++v)
       if (t.kind(v) == VertexKind::crossing)
         BOOST_CHECK(t.point(v).x == std::floor(t.point(v).x) && t.point(v).y == std::floor(t.point(v).y));

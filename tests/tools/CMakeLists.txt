@@ -82,12 +82,20 @@ endforeach()
 
 add_subdirectory(io)
 
+# Reads back what gqmesh -p wrote and checks it with GMP rationals (see the source).
+add_executable(check_written_mesh check_written_mesh.cpp)
+target_link_libraries(check_written_mesh PRIVATE gq::io GMP::gmpxx)
+gq_target_options(check_written_mesh)
+
 # Meshing from files: gq_mesh_test(<name> EXIT <status> INPUTS <file>... ARGS <arg>... [EXPECT <file>...]
-#   [ABSENT <file>...] [STDERR <regex>] [STDOUT <regex>] [FILE_MATCHES <file>=<regex>] [TWICE])
+#   [ABSENT <file>...] [STDERR <regex>] [STDOUT <regex>] [FILE_MATCHES <file>=<regex>] [TWICE]
+#   [VERIFY <base>]: check_written_mesh <first input> <base> after the run)
 set(run_mesh ${CMAKE_CURRENT_SOURCE_DIR}/run_mesh.cmake)
 set(mesh_inputs ${inputs}/mesh)
 function(gq_mesh_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "TWICE" "EXIT;STDERR;STDOUT;FILE_MATCHES" "INPUTS;ARGS;EXPECT;ABSENT")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "TWICE" "EXIT;STDERR;STDOUT;FILE_MATCHES;VERIFY" "INPUTS;ARGS;EXPECT;ABSENT")
+  list(GET arg_INPUTS 0 first_input)
+  get_filename_component(first_input "${first_input}" NAME)
   list(TRANSFORM arg_INPUTS PREPEND "${mesh_inputs}/")
   string(REPLACE ";" "|" inputs_arg "${arg_INPUTS}")
   string(REPLACE ";" "|" args "${arg_ARGS}")
@@ -105,6 +113,9 @@ function(gq_mesh_test name)
   endif()
   if(arg_TWICE)
     list(APPEND defs "-DTWICE=ON")
+  endif()
+  if(DEFINED arg_VERIFY)
+    list(APPEND defs "-DVERIFY=$<TARGET_FILE:check_written_mesh>|@DIR@/${first_input}|@DIR@/${arg_VERIFY}")
   endif()
   add_test(NAME tools.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${run_mesh})
   set_tests_properties(tools.${name} PROPERTIES LABELS "unit;tools;cli" TIMEOUT 120)
@@ -125,6 +136,11 @@ gq_mesh_test(mesh_zero_based_and_no_iteration_number EXIT 0 INPUTS points.node A
 gq_mesh_test(mesh_crossing_segments_are_split EXIT 0 INPUTS crossing.poly ARGS -pcV --check crossing.poly
              EXPECT crossing.1.node crossing.1.ele crossing.1.poly STDOUT "Segment crossings inserted: 1"
              FILE_MATCHES "crossing.1.node=^7 2 0 1\n")
+gq_mesh_test(mesh_concurrent_segments_are_written_valid EXIT 0 INPUTS concurrent.poly ARGS -pcV --check concurrent.poly
+             EXPECT concurrent.1.node concurrent.1.ele concurrent.1.poly TWICE VERIFY concurrent.1
+             STDOUT "Segment crossings inserted: 1989 [(]exact")
+gq_mesh_test(mesh_crossing_segments_are_written_valid EXIT 0 INPUTS crossing.poly ARGS -pcQ crossing.poly
+             EXPECT crossing.1.node VERIFY crossing.1)
 gq_mesh_test(mesh_poly_with_zero_vertices_reads_the_node_file EXIT 0 INPUTS zero_vertices.poly zero_vertices.node
              ARGS -pQ zero_vertices.poly EXPECT zero_vertices.1.ele FILE_MATCHES "zero_vertices.1.ele=^1 3 0\n")
 gq_mesh_test(mesh_other_formats EXIT 0 INPUTS square_with_hole.poly

@@ -2,11 +2,13 @@
 # ends. Usage (from add_test):
 #   cmake -DEXE=<gqmesh> -DWORK=<scratch dir> -DINPUTS=<file|file...> -DARGS=<a|b|...> -DEXPECT_EXIT=<n>
 #         [-DEXPECT_FILES=<f|...>] [-DNO_FILES=<f|...>] [-DSTDERR_MATCHES=<regex>]
-#         [-DSTDOUT_MATCHES=<regex>] [-DFILE_MATCHES=<file>=<regex>] [-DTWICE=ON] -P run_mesh.cmake
+#         [-DSTDOUT_MATCHES=<regex>] [-DFILE_MATCHES=<file>=<regex>] [-DTWICE=ON]
+#         [-DVERIFY=<program|arg|...>] -P run_mesh.cmake
 # ARGS may use @DIR@ for the scratch directory. The inputs are copied into a fresh WORK first, so a
 # run sees no files from an earlier one. EXPECT_FILES must exist afterwards, NO_FILES must not
 # (a failed run leaves no output behind). TWICE runs the command a second time and requires every
-# EXPECT_FILES to be byte-identical (deterministic output).
+# EXPECT_FILES to be byte-identical (deterministic output). VERIFY runs a checker on the written
+# files afterwards (in WORK; @DIR@ allowed) and requires exit status 0.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 string(REPLACE "|" ";" inputs "${INPUTS}")
@@ -70,6 +72,15 @@ if(TWICE AND NOT problems)
       list(APPEND problems "${f} differs between two runs")
     endif()
   endforeach()
+endif()
+if(DEFINED VERIFY AND NOT problems)
+  string(REPLACE "@DIR@" "${WORK}" verify "${VERIFY}")
+  string(REPLACE "|" ";" verify "${verify}")
+  execute_process(COMMAND ${verify} WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE vstatus OUTPUT_VARIABLE vout
+                  ERROR_VARIABLE verr TIMEOUT 120)
+  if(NOT vstatus STREQUAL "0")
+    list(APPEND problems "verification failed (${vstatus}):\n${vout}${verr}")
+  endif()
 endif()
 if(problems)
   string(REPLACE ";" "\n  " problems "${problems}")

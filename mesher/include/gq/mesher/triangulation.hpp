@@ -19,13 +19,12 @@
 // segment is at all times a chain of constrained edges from its first endpoint to its second.
 //
 // Exactness: every decision (orientation, in-circle, crossing, on-segment) is made with the exact
-// predicates of gq::kernel on the stored doubles. The only roundings are the coordinates of the
-// vertices the triangulation constructs itself: a split point is the double nearest to the exact
-// point of the edge; a crossing vertex is the double nearest to the exact crossing of the two input
-// segments, unless that double is a vertex already or lies outside the crossing pieces (nearly
-// concurrent segments), where it is the rounded crossing of the two pieces instead (a few ulps off;
-// see BuildReport::max_chain_deviation and docs/data-structure.md). The triangulation is valid in
-// the stored doubles.
+// predicates of gq::kernel. A crossing vertex is kept exactly (gq::ExactPoint2, rational
+// coordinates) when its crossing point is not a double, so every piece of a segment lies exactly on
+// that segment and every crossing is the exact crossing of two input segments; point() returns the
+// nearest double. round_to_doubles() then moves every such vertex to a double, repairing the mesh
+// where rounding would invert a triangle (RoundingReport). A split point is the double nearest to
+// the exact point of the edge.
 #pragma once
 
 #include <array>
@@ -36,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include <gq/kernel/exact_point.hpp>
 #include <gq/kernel/geometry.hpp>
 
 namespace gq {
@@ -53,7 +53,7 @@ inline constexpr VertexId infinite_vertex = 0xfffffffeu;
 /// How a vertex came to be, which decides whether Delete may remove it.
 enum class VertexKind : std::uint8_t {
   input,     ///< given by the user (Build, or Insert with this kind): never removed
-  crossing,  ///< the rounded crossing point of two segments (see above): never removed
+  crossing,  ///< the crossing point of two segments (exact until round_to_doubles()): never removed
   split,     ///< added on a constrained edge by Split: never removed
   free,      ///< added in the interior (a circumcenter): the only kind Delete removes
   removed,   ///< was free and has been removed; its id is not reused
@@ -81,17 +81,30 @@ struct BuildReport {
   std::size_t vertices_on_segments = 0;    ///< input vertices found in a segment's interior (the segment
                                            ///< is split there), counted once per segment and vertex
   std::size_t overlapping_segments = 0;    ///< collinear overlaps (the shared part is one chain)
-  std::size_t crossings = 0;               ///< crossing vertices inserted (a crossing whose rounded point
-                                           ///< is an existing vertex is routed through it, not counted)
-  /// The largest distance from a crossing vertex to the exact crossing point of the two segment
-  /// pieces it was computed from (at most half an ulp per coordinate: the rounding).
-  double max_crossing_rounding = 0.0;
-  /// The largest distance from a vertex the triangulation constructed on a segment's chain (a
-  /// crossing or split point) to that input segment's line (computed in doubles). A crossing vertex
-  /// is the rounded crossing of the two pieces it joins; a piece already rerouted through such a
-  /// vertex can be crossed again, so the roundings can add up along a chain: this is the figure.
-  double max_chain_deviation = 0.0;
+  std::size_t crossings = 0;               ///< crossing vertices inserted (exact crossings of two segments)
   std::vector<std::string> warnings;       ///< one line per dropped or merged item
+};
+
+/// What round_to_doubles() did. Each exact crossing vertex goes to the double nearest to it when
+/// that keeps every triangle around it strictly counterclockwise (checked exactly); otherwise to the
+/// nearest double within two ulps per coordinate that does (displaced); otherwise it is merged with
+/// the crossing vertices around it that round to the same double (or one within a few ulps) into
+/// one vertex whose star is re-triangulated, when some choice of that vertex keeps every triangle
+/// counterclockwise. Lawson's flips then make the mesh Delaunay again in the doubles. When even that
+/// fails (dozens of segments through one point to within an ulp), the whole mesh is snap rounded:
+/// every vertex goes to its double (equal ones merge), every segment becomes the polyline through
+/// the doubles of its vertices and of the crossing vertices whose rounding cell (the box of reals
+/// that round to that double) it passes through, and the CDT is built again from those (vertex ids
+/// change; input_vertex() and segment_chain() stay right).
+struct RoundingReport {
+  std::size_t rounded = 0;    ///< exact vertices moved to their nearest double
+  std::size_t displaced = 0;  ///< moved to another double near it (the nearest would invert a triangle)
+  std::size_t merged = 0;     ///< vertices that disappeared by merging into another
+  std::size_t rebuilds = 0;   ///< times the whole mesh was snap rounded and built again
+  /// The largest distance from a vertex's exact point to the double it went to (or the vertex it
+  /// was merged into), and from a segment to a double its polyline was snapped through: how far a
+  /// segment's chain can be from the segment.
+  double max_displacement = 0.0;
 };
 
 /// Result of Travel: either the sight line from the source reaches the destination, in `triangle`
@@ -116,8 +129,8 @@ class Triangulation {
 
   /// The CDT of the given vertices and segments (pairs of indices into points). Exact duplicate
   /// vertices are merged (input_vertex() maps every input index to its vertex), a vertex in a
-  /// segment's interior splits it, crossing segments are split at their (rounded) crossing point,
-  /// collinear overlaps share one chain, zero-length segments are dropped; report says what was done.
+  /// segment's interior splits it, crossing segments are split at their exact crossing point (see
+  /// round_to_doubles()), collinear overlaps share one chain, zero-length segments are dropped; report says what was done.
   /// Points are inserted in a spatial order (Hilbert curve within rounds of a biased randomized
   /// insertion order, deterministic). Throws gq::InputError for a non-finite coordinate or a segment
   /// index out of range (naming the item), gq::Cancelled when the budget runs out.
@@ -141,8 +154,9 @@ class Triangulation {
 
   /// Makes the segment from a to b a chain of constrained edges belonging to input segment `segment`
   /// (any id the caller chooses; segment_chain() returns the chain by id). Vertices in its interior
-  /// split it, constrained edges it crosses are split at the rounded crossing point, collinear
-  /// overlaps are shared. Returns false (and does nothing) when a == b. Pre: a, b live vertices.
+  /// split it, constrained edges it crosses are split at the exact crossing point (an exact vertex,
+  /// see round_to_doubles()), collinear overlaps are shared. Returns false (and does nothing) when
+  /// a == b. Pre: a, b live vertices.
   bool insert_segment(VertexId a, VertexId b, SegmentId segment, BuildReport* report = nullptr);
 
   // --- Delete -----------------------------------------------------------------------------------
@@ -156,7 +170,8 @@ class Triangulation {
   /// Splits the constrained edge facing corner c at the fraction num/den from its first endpoint
   /// (vertex(next(c))): 1/2 for halves, 1/3 or 2/3 for thirds. The new vertex (VertexKind::split) is
   /// the double nearest to the exact point; both new edges carry the edge's segments. Returns it.
-  /// Throws gq::Error if the edge is not constrained or the fraction is not in (0, 1).
+  /// Throws gq::Error if the edge is not constrained or the fraction is not in (0, 1), and (changing
+  /// nothing) if the rounded point is an endpoint or another vertex: the edge is too short to split.
   VertexId split(CornerId c, int num, int den);
 
   /// Splits the constrained edge facing corner c at the given point (which should lie close to the
@@ -170,10 +185,22 @@ class Triangulation {
   /// A sight line through a vertex continues beyond it. Pre: s live, d finite.
   TravelResult travel(VertexId s, const Point2& d) const;
 
+  // --- Rounding --------------------------------------------------------------------------------
+
+  /// Whether some vertex is a crossing point that is not a double (kept exactly).
+  bool has_exact_vertices() const noexcept { return exact_count_ != 0; }
+  /// The exact point of vertex v (the double point itself for every vertex but exact crossings).
+  ExactPoint2 exact_point(VertexId v) const;
+  /// Moves every exact vertex to a double (see RoundingReport), so that the mesh in the doubles of
+  /// point() is itself a valid constrained Delaunay triangulation with every segment a chain. Throws
+  /// gq::Error if a vertex can be neither rounded nor merged (not known to happen).
+  RoundingReport round_to_doubles();
+
   // --- Queries ----------------------------------------------------------------------------------
 
   /// Vertex ids are 0 .. vertex_count() - 1 (removed vertices keep their id, is_live() false).
   std::size_t vertex_count() const noexcept { return points_.size(); }
+  /// The vertex's coordinates; for an exact crossing vertex, the nearest double.
   const Point2& point(VertexId v) const { return points_[v]; }
   VertexKind kind(VertexId v) const { return kinds_[v]; }
   bool is_live(VertexId v) const { return v < points_.size() && kinds_[v] != VertexKind::removed; }
@@ -225,6 +252,11 @@ class Triangulation {
 
   // Storage (see the diagram above).
   std::vector<Point2> points_;
+  // Exact crossing vertices: exact_index_[v] indexes exact_ (no_index for double vertices); both are
+  // empty until the first one, then exact_index_ has one entry per vertex.
+  std::vector<std::uint32_t> exact_index_;
+  std::vector<ExactPoint2> exact_;
+  std::size_t exact_count_ = 0;  // vertices whose exact_index_ is set
   std::vector<VertexKind> kinds_;
   std::vector<CornerId> vertex_corner_;  // a corner at the vertex, no_index when removed/not yet placed
   std::vector<VertexId> tv_;

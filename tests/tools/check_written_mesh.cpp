@@ -1,0 +1,120 @@
+// check_written_mesh INPUT.poly OUTPUT_BASE: reads back what `gqmesh -p INPUT.poly` wrote
+// (OUTPUT_BASE.node, .ele, .poly) and checks it with GMP rationals, independently of the library's
+// predicates: every triangle strictly counterclockwise in the written coordinates; no directed edge
+// used twice; every input vertex written at its input coordinates under its input number; every
+// input segment a path of written constrained edges (.poly) from one endpoint to the other whose
+// vertices lie within 4 ulps of the segment. Exit 0 when all hold, 1 with the problems on stderr.
+#include <gq/io/triangle_format.hpp>
+
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <queue>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+mpq_class q(double v) { return mpq_class(v); }
+
+int orient(const gq::Point2& a, const gq::Point2& b, const gq::Point2& c) {
+  const mpq_class d = (q(b.x) - q(a.x)) * (q(c.y) - q(a.y)) - (q(b.y) - q(a.y)) * (q(c.x) - q(a.x));
+  return sgn(d);
+}
+
+// Distance from p to the line ab in units of the ulp of the segment's largest coordinate.
+double ulps_from_line(const gq::Point2& p, const gq::Point2& a, const gq::Point2& b) {
+  const mpq_class cr = (q(b.x) - q(a.x)) * (q(p.y) - q(a.y)) - (q(b.y) - q(a.y)) * (q(p.x) - q(a.x));
+  const mpq_class len2 = (q(b.x) - q(a.x)) * (q(b.x) - q(a.x)) + (q(b.y) - q(a.y)) * (q(b.y) - q(a.y));
+  const double dist = std::fabs(cr.get_d()) / std::sqrt(len2.get_d());
+  const double mag = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
+  const double ulp = std::nextafter(mag, INFINITY) - mag;
+  return dist / ulp;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: check_written_mesh INPUT.poly OUTPUT_BASE\n");
+    return 2;
+  }
+  const std::string base = argv[2];
+  std::vector<std::string> problems;
+  try {
+    const gq::io::PlanarInput in = gq::io::read_poly(argv[1]);
+    const gq::io::PlanarInput out = gq::io::read_node(base + ".node");
+    const gq::io::ElementList ele = gq::io::read_ele(base + ".ele", out.points.size(), out.first_index);
+    const gq::io::PlanarInput segs = gq::io::read_poly(base + ".poly");
+    const auto& P = out.points;
+    for (std::size_t i = 0; i < in.points.size(); ++i)
+      if (i >= P.size() || !(P[i] == in.points[i])) problems.push_back("input vertex " + std::to_string(i) + " not written at its coordinates");
+    std::set<std::pair<std::uint32_t, std::uint32_t>> directed;
+    for (std::size_t t = 0; t < ele.triangles.size(); ++t) {
+      const auto& tr = ele.triangles[t];
+      if (orient(P[tr[0]], P[tr[1]], P[tr[2]]) <= 0)
+        problems.push_back("triangle " + std::to_string(t) + " is not strictly counterclockwise in the written coordinates");
+      for (std::size_t k = 0; k < 3; ++k)
+        if (!directed.insert({tr[k], tr[(k + 1) % 3]}).second)
+          problems.push_back("directed edge " + std::to_string(tr[k]) + "->" + std::to_string(tr[(k + 1) % 3]) + " used twice");
+    }
+    // Constrained edges must be triangle edges.
+    std::map<std::uint32_t, std::vector<std::uint32_t>> adj;
+    for (const auto& e : segs.segments) {
+      if (directed.count({e.a, e.b}) == 0 && directed.count({e.b, e.a}) == 0)
+        problems.push_back("written segment " + std::to_string(e.a) + "-" + std::to_string(e.b) + " is not a triangle edge");
+      adj[e.a].push_back(e.b);
+      adj[e.b].push_back(e.a);
+    }
+    for (std::size_t s = 0; s < in.segments.size(); ++s) {
+      const std::uint32_t a = in.segments[s].a, b = in.segments[s].b;
+      if (in.points[a] == in.points[b]) continue;
+      // Breadth-first search over constrained edges whose vertices are near the segment.
+      std::map<std::uint32_t, bool> seen{{a, true}};
+      std::queue<std::uint32_t> todo;
+      todo.push(a);
+      bool found = false;
+      while (!todo.empty() && !found) {
+        const std::uint32_t u = todo.front();
+        todo.pop();
+        for (const std::uint32_t w : adj[u]) {
+          if (seen.count(w) != 0 || ulps_from_line(P[w], in.points[a], in.points[b]) > 4.0) continue;
+          if (w == b) found = true;
+          seen[w] = true;
+          todo.push(w);
+        }
+      }
+      if (!found) {
+        // Say how far the nearest path strays (a search without the distance limit).
+        std::map<std::uint32_t, std::uint32_t> parent{{a, a}};
+        std::queue<std::uint32_t> all;
+        all.push(a);
+        while (!all.empty()) {
+          const std::uint32_t u = all.front();
+          all.pop();
+          for (const std::uint32_t w : adj[u])
+            if (parent.emplace(w, u).second) all.push(w);
+        }
+        std::string detail = "no path at all";
+        if (parent.count(b) != 0) {
+          double worst = 0.0;
+          for (std::uint32_t u = b; u != a; u = parent[u]) worst = std::max(worst, ulps_from_line(P[u], in.points[a], in.points[b]));
+          detail = "the nearest path strays " + std::to_string(worst) + " ulps";
+        }
+        problems.push_back("input segment " + std::to_string(s) + " is not a chain of written constrained edges within 4 ulps (" +
+                           detail + ")");
+      }
+    }
+    std::printf("%zu triangles, %zu vertices, %zu constrained edges checked\n", ele.triangles.size(), P.size(),
+                segs.segments.size());
+  } catch (const std::exception& e) {
+    problems.push_back(e.what());
+  }
+  for (std::size_t i = 0; i < problems.size() && i < 20; ++i) std::fprintf(stderr, "check_written_mesh: %s\n", problems[i].c_str());
+  return problems.empty() ? 0 : 1;
+}
