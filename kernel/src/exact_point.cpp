@@ -2,6 +2,7 @@
 #include <gq/kernel/exact_point.hpp>
 #include <gq/kernel/predicates.hpp>
 
+#include <cmath>
 #include <utility>
 
 namespace gq {
@@ -10,10 +11,21 @@ ExactPoint2::ExactPoint2(const Point2& p) : x_(to_rational(p.x)), y_(to_rational
 
 ExactPoint2::ExactPoint2(Rational x, Rational y) : x_(std::move(x)), y_(std::move(y)) { refresh(); }
 
+namespace {
+// The tightest double interval around q, from its nearest double r (one comparison instead of a
+// second division): [r, r] when q == r, else the interval between r and its neighbour on q's side.
+Interval enclosure(const Rational& q, double r) {
+  if (!std::isfinite(r)) return to_interval(q);
+  const int c = q.compare(Rational(r));
+  if (c == 0) return Interval(r);
+  return c > 0 ? Interval(r, next_up(r)) : Interval(next_down(r), r);
+}
+}  // namespace
+
 void ExactPoint2::refresh() {
-  ix_ = to_interval(x_);
-  iy_ = to_interval(y_);
   rounded_ = {to_double_nearest(x_), to_double_nearest(y_)};
+  ix_ = enclosure(x_, rounded_.x);
+  iy_ = enclosure(y_, rounded_.y);
 }
 
 namespace counters {

@@ -164,6 +164,7 @@ VertexId Triangulation::split_at(CornerId c, const Point2& p) {
       Impl::legalize(*this, stack);
     }
     for (const SegmentId s : segs) {
+      bent_[s] = 1;  // v is off the segment's line
       Impl::insert_segment_pieces(*this, a, v, s, nullptr);
       Impl::insert_segment_pieces(*this, v, b, s, nullptr);
     }

@@ -37,6 +37,17 @@ bool strictly_between(PointRef2 a, PointRef2 b, PointRef2 c) {
   return d > 0;
 }
 
+bool between_on_line(PointRef2 a, PointRef2 b, PointRef2 c) {
+  if (!a.is_exact() && !b.is_exact() && !c.is_exact()) return strictly_between(a.plain(), b.plain(), c.plain());
+  // (b - a) . (c - b) > 0, in intervals first.
+  const Interval d = (b.ix() - a.ix()) * (c.ix() - b.ix()) + (b.iy() - a.iy()) * (c.iy() - b.iy());
+  const UncertainSign s = d.sign();
+  if (s == UncertainSign::positive) return true;
+  if (s == UncertainSign::negative || s == UncertainSign::zero) return false;
+  const Rational e = (b.rx() - a.rx()) * (c.rx() - b.rx()) + (b.ry() - a.ry()) * (c.ry() - b.ry());
+  return e > 0;
+}
+
 Sign dot_sign(PointRef2 a, PointRef2 b, PointRef2 c) {
   if (!a.is_exact() && !b.is_exact() && !c.is_exact()) return dot_sign(a.plain(), b.plain(), c.plain());
   const Rational d = (a.rx() - b.rx()) * (c.rx() - b.rx()) + (a.ry() - b.ry()) * (c.ry() - b.ry());
@@ -61,10 +72,11 @@ ExactPoint2 Triangulation::exact_point(VertexId v) const {
 
 namespace {
 
-// The Euclidean distance from an exact point to a double point (rounded; for the report).
+// The Euclidean distance from an exact point to a double point (the differences exact, then in
+// doubles: for the report and for ordering candidates).
 double distance(const ExactPoint2& x, const Point2& p) {
   const Rational dx = x.x() - Rational(p.x), dy = x.y() - Rational(p.y);
-  return std::sqrt(static_cast<Rational>(dx * dx + dy * dy).convert_to<double>());
+  return std::hypot(dx.convert_to<double>(), dy.convert_to<double>());
 }
 
 double step(double x, int k) {
@@ -223,8 +235,7 @@ bool Impl::merge_cluster(Tr& tr, VertexId v, int reach, const std::vector<std::p
     std::vector<std::pair<double, VertexId>> rest;
     for (const Edge& e : edges)
       if (!(tr.points_[e.x] == r)) {
-        const Rational dx = xv.x() - ref(tr, e.x).rx(), dy = xv.y() - ref(tr, e.x).ry();
-        rest.emplace_back(static_cast<Rational>(dx * dx + dy * dy).convert_to<double>(), e.x);
+        rest.emplace_back(distance(xv, ref(tr, e.x).approx()), e.x);
       }
     std::stable_sort(rest.begin(), rest.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [d, b] : rest) centers.push_back({b, tr.points_[b], true});
@@ -255,10 +266,7 @@ bool Impl::merge_cluster(Tr& tr, VertexId v, int reach, const std::vector<std::p
     const auto it = std::lower_bound(originals.begin(), originals.end(), u,
                                      [](const auto& p, VertexId id) { return p.first < id; });
     if (it == originals.end() || it->first != u) continue;  // (a crossing that was a double from the start)
-    const ExactPoint2& e = it->second;
-    const Rational dx = e.x() - Rational(where.x), dy = e.y() - Rational(where.y);
-    rep.max_displacement =
-        std::max(rep.max_displacement, std::sqrt(static_cast<Rational>(dx * dx + dy * dy).convert_to<double>()));
+    rep.max_displacement = std::max(rep.max_displacement, distance(it->second, where));
   }
   rep.merged += closed ? cluster.size() - 1 : cluster.size();
   std::sort(dropped_labels.begin(), dropped_labels.end());
@@ -426,9 +434,7 @@ void Impl::snap_rebuild(Tr& tr, RoundingReport& rep) {
   std::size_t before = tr.live_vertices_;
   for (VertexId v = 0; v < n; ++v)
     if (tr.kinds_[v] != VertexKind::removed && tr.exact_count_ != 0 && tr.exact_index_[v] != no_index) {
-      const ExactPoint2& e = tr.exact_[tr.exact_index_[v]];
-      const Rational ex = e.x() - Rational(pos[v].x), ey = e.y() - Rational(pos[v].y);
-      rep.max_displacement = std::max(rep.max_displacement, std::sqrt(static_cast<Rational>(ex * ex + ey * ey).convert_to<double>()));
+      rep.max_displacement = std::max(rep.max_displacement, distance(tr.exact_[tr.exact_index_[v]], pos[v]));
       ++rep.rounded;
     }
   std::map<std::pair<double, double>, std::uint32_t> where;
@@ -453,6 +459,7 @@ void Impl::snap_rebuild(Tr& tr, RoundingReport& rep) {
   t2.input_map_.resize(tr.input_map_.size());
   for (std::size_t i = 0; i < tr.input_map_.size(); ++i) t2.input_map_[i] = id(tr.input_map_[i]);
   t2.segment_ends_.assign(tr.segment_ends_.size(), {no_index, no_index});
+  t2.bent_.assign(tr.segment_ends_.size(), 1);  // polylines
   ensure_labels(t2);
   for (SegmentId s = 0; s < tr.segment_ends_.size(); ++s) {
     if (tr.segment_ends_[s][0] == no_index) continue;
@@ -472,6 +479,7 @@ void Impl::snap_rebuild(Tr& tr, RoundingReport& rep) {
 
 RoundingReport Triangulation::round_to_doubles() {
   RoundingReport rep;
+  if (exact_count_ != 0) std::fill(bent_.begin(), bent_.end(), std::uint8_t{1});  // vertices move off the lines
   // A rebuild can (in theory) meet new crossings, which are exact again: a few rounds.
   for (int round = 0; exact_count_ != 0; ++round) {
     if (round == 4) throw Error("round_to_doubles: crossings keep appearing after snap rounding (internal error)");

@@ -19,6 +19,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <deque>
 #include <map>
 #include <set>
@@ -51,6 +53,57 @@ ExactPoint2 crossing_point(PointRef2 a, PointRef2 b, PointRef2 x, PointRef2 y) {
   return ExactPoint2(ax + t * dx, ay + t * dy);
 }
 
+// v = mant 2^exp exactly, mant an integer (0 for v == 0).
+void split_double(double v, std::int64_t& mant, int& exp) {
+  if (v == 0) {
+    mant = 0;
+    exp = 0;
+    return;
+  }
+  int e = 0;
+  const double f = std::frexp(v, &e);  // v = f 2^e, 0.5 <= |f| < 1 (subnormals too)
+  mant = static_cast<std::int64_t>(std::ldexp(f, 53));
+  exp = e - 53;
+}
+
+// The crossing point of the lines AB and CD (pre: not parallel) from double points, exactly: every
+// coordinate scaled to an integer by one common power of two, Cramer's rule in integers, and one
+// reduction per coordinate at the end.
+ExactPoint2 line_crossing(const Point2& A, const Point2& B, const Point2& C, const Point2& D) {
+  const double v[8] = {A.x, A.y, B.x, B.y, C.x, C.y, D.x, D.y};
+  std::int64_t m[8];
+  int e[8];
+  int emin = std::numeric_limits<int>::max();
+  for (int i = 0; i < 8; ++i) {
+    split_double(v[i], m[i], e[i]);
+    if (m[i] != 0) emin = std::min(emin, e[i]);
+  }
+  Integer I[8];
+  for (int i = 0; i < 8; ++i) {
+    I[i] = m[i];
+    if (m[i] != 0) I[i] <<= static_cast<unsigned>(e[i] - emin);
+  }
+  const Integer rx = I[2] - I[0], ry = I[3] - I[1], qx = I[6] - I[4], qy = I[7] - I[5];
+  const Integer wx = I[4] - I[0], wy = I[5] - I[1];
+  Integer den = rx * qy - ry * qx;
+  const Integer num = wx * qy - wy * qx;
+  if (den == 0) throw Error("insert_segment: parallel segments cross (internal error)");
+  Integer xn = I[0] * den + num * rx, yn = I[1] * den + num * ry;
+  if (den < 0) {
+    den = -den;
+    xn = -xn;
+    yn = -yn;
+  }
+  // Undo the scaling: times 2^emin.
+  if (emin >= 0) {
+    xn <<= static_cast<unsigned>(emin);
+    yn <<= static_cast<unsigned>(emin);
+  } else {
+    den <<= static_cast<unsigned>(-emin);
+  }
+  return ExactPoint2(Rational(xn, den), Rational(yn, den));
+}
+
 }  // namespace
 
 void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0, BuildReport* report) {
@@ -72,10 +125,22 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
     const SegmentId s = piece.s;
     if (a == b) continue;
 
-    // Step 1: the wedge at a that holds b.
+    // Step 1: the wedge at a that holds b. Each neighbour's side of a -> b is found once (it is
+    // the second vertex of one triangle and the first of the next); a neighbour joined to a by an
+    // edge carrying s is on the segment's line: zero without an exact test (a zero is the costliest
+    // answer for an exact vertex; the neighbour behind a on the chain is the usual one).
     CornerId exit = no_index;  // the corner facing the first crossed edge
     bool done = false;
     {
+      // (Only while s is straight: a bent chain's edges leave a at other angles.)
+      const bool straight = s < tr.bent_.size() && tr.bent_[s] == 0;
+      auto carries_s = [&](CornerId e) {
+        if (!straight || !tr.is_constrained(e)) return false;
+        const auto& segs = tr.labels_[tr.edge_label_[e]];
+        return std::binary_search(segs.begin(), segs.end(), s);
+      };
+      VertexId known = no_index;  // the vertex whose side is `known_side`
+      Sign known_side = Sign::zero;
       const CornerId start = tr.vertex_corner_[a];
       CornerId c = start;
       do {
@@ -91,15 +156,24 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
             done = true;
             break;
           }
-          const Sign ox = orient(tr, a, x, b), oy = orient(tr, a, y, b);
-          if (ox == Sign::zero && strictly_between(ref(tr, a), ref(tr, x), ref(tr, b))) {
+          // The edge a -> x is faced by prev(c), the edge y -> a by next(c).
+          Sign ox;
+          if (x == known) {
+            ox = known_side;
+          } else {
+            ox = carries_s(prev(c)) ? Sign::zero : orient(tr, a, x, b);
+          }
+          const Sign oy = carries_s(next(c)) ? Sign::zero : orient(tr, a, y, b);
+          known = y;
+          known_side = oy;
+          if (ox == Sign::zero && between_on_line(ref(tr, a), ref(tr, x), ref(tr, b))) {
             if (report != nullptr && s == s0 && tr.kinds_[x] == VertexKind::input) ++report->vertices_on_segments;
             add_segment_to_edge(tr, prev(c), s, report);
             work.push_back({x, b, s});
             done = true;
             break;
           }
-          if (oy == Sign::zero && strictly_between(ref(tr, a), ref(tr, y), ref(tr, b))) {
+          if (oy == Sign::zero && between_on_line(ref(tr, a), ref(tr, y), ref(tr, b))) {
             if (report != nullptr && s == s0 && tr.kinds_[y] == VertexKind::input) ++report->vertices_on_segments;
             add_segment_to_edge(tr, next(c), s, report);
             work.push_back({y, b, s});
@@ -153,7 +227,25 @@ void Impl::insert_segment_pieces(Tr& tr, VertexId a0, VertexId b0, SegmentId s0,
       // its segment, so this is the exact crossing of the two segments; it becomes a vertex (exact,
       // see round_to_doubles()) on the edge, which insert_at splits with its labels.
       const VertexId x = tr.tv_[next(c)], y = tr.tv_[prev(c)];
-      const ExactPoint2 cp = crossing_point(ref(tr, a), ref(tr, b), ref(tr, x), ref(tr, y));
+      // While both segments are straight (every piece on the line through the segment's
+      // endpoints), that is the crossing of the two segments' lines, from their (double) endpoints:
+      // small integers. Otherwise the crossing of the piece and the edge themselves.
+      auto plain_straight = [&](SegmentId u) {
+        if (u >= tr.bent_.size() || tr.bent_[u] != 0) return false;
+        const auto& ends = tr.segment_ends_[u];
+        return !ref(tr, ends[0]).is_exact() && !ref(tr, ends[1]).is_exact();
+      };
+      SegmentId t = no_index;
+      for (const SegmentId u : tr.labels_[tr.edge_label_[c]])
+        if (plain_straight(u)) {
+          t = u;
+          break;
+        }
+      const ExactPoint2 cp =
+          t != no_index && plain_straight(s)
+              ? line_crossing(tr.points_[tr.segment_ends_[s][0]], tr.points_[tr.segment_ends_[s][1]],
+                              tr.points_[tr.segment_ends_[t][0]], tr.points_[tr.segment_ends_[t][1]])
+              : crossing_point(ref(tr, a), ref(tr, b), ref(tr, x), ref(tr, y));
       Location loc;
       loc.kind = Location::on_edge;
       loc.triangle = tri(c);
@@ -253,6 +345,7 @@ bool Triangulation::insert_segment(VertexId a, VertexId b, SegmentId segment, Bu
   if (real_triangles_ == 0)
     throw Error("insert_segment: the triangulation has no triangle yet (all vertices collinear)");
   if (segment_ends_.size() <= segment) segment_ends_.resize(static_cast<std::size_t>(segment) + 1, {no_index, no_index});
+  if (bent_.size() < segment_ends_.size()) bent_.resize(segment_ends_.size(), 0);
   auto& ends = segment_ends_[segment];
   if (ends[0] != no_index && (ends[0] != a || ends[1] != b))
     throw Error("insert_segment: segment id " + std::to_string(segment) + " is already used for other endpoints");
@@ -365,7 +458,9 @@ Triangulation Triangulation::build(std::span<const Point2> points, std::span<con
       if (chain.size() >= 2 && chain.back() == tr.segment_ends_[it->second][1]) {
         const auto id = static_cast<SegmentId>(i);
         if (tr.segment_ends_.size() <= id) tr.segment_ends_.resize(static_cast<std::size_t>(id) + 1, {no_index, no_index});
+        if (tr.bent_.size() < tr.segment_ends_.size()) tr.bent_.resize(tr.segment_ends_.size(), 0);
         tr.segment_ends_[id] = {a, b};
+        tr.bent_[id] = tr.bent_[it->second];
         for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
           CornerId e = tr.find_edge(chain[k], chain[k + 1]);
           if (e == no_index) e = tr.find_edge(chain[k + 1], chain[k]);

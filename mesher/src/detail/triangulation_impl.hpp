@@ -150,6 +150,7 @@ struct TriangulationImpl {
 
 // Exact tests on points of either kind (plain doubles take the kernel's double predicates).
 bool strictly_between(PointRef2 a, PointRef2 b, PointRef2 c);  // b in the open segment ac
+bool between_on_line(PointRef2 a, PointRef2 b, PointRef2 c);   // the same, pre: a, b, c collinear
 Sign dot_sign(PointRef2 a, PointRef2 b, PointRef2 c);           // sign of (a - b) . (c - b)
 Sign compare_squared_distance(PointRef2 p, PointRef2 q, PointRef2 r, PointRef2 s);
 

@@ -266,6 +266,9 @@ class Triangulation {
   std::vector<std::uint32_t> free_labels_;
   std::vector<TriangleId> free_triangles_;
   std::vector<std::array<VertexId, 2>> segment_ends_;  // per SegmentId; {no_index, no_index} when unused
+  // Per SegmentId: 1 once a vertex of its chain may lie off the segment's line (a split point off the
+  // edge, or rounding); while 0, every piece lies on the line through the segment's endpoints.
+  std::vector<std::uint8_t> bent_;
   std::vector<VertexId> input_map_;
   std::vector<VertexId> pending_;  // vertices waiting for a first non-collinear triple
   std::size_t live_vertices_ = 0;
