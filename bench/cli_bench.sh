@@ -35,6 +35,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 
+# Absolute paths: the programs run from scratch directories.
+if [ -n "$build" ]; then build=$(cd "$build" && pwd); fi
+if [ -n "$gqmesh" ]; then gqmesh=$(cd "$(dirname "$gqmesh")" && pwd)/$(basename "$gqmesh"); fi
 if [ -z "$build" ]; then
   for d in "$repo/build-cdt-bench" "$repo/build-bench"; do
     if [ -x "$d/bench/gq_cgal_triangulate_node" ]; then build=$d; break; fi

@@ -321,32 +321,46 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     }
   }
 
-  // Triangles (kept ones, in slot order).
-  std::vector<std::uint32_t> tri_index(sw.neighbors ? tr.triangle_slots() : 0, no_index);
-  mesh.triangles.reserve(domain.kept);
-  for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
-    if (!domain.is_inside(t)) continue;
-    if (sw.neighbors) tri_index[t] = static_cast<std::uint32_t>(mesh.triangles.size());
-    mesh.triangles.push_back({out_index[tr.vertex(3 * t)], out_index[tr.vertex(3 * t + 1)], out_index[tr.vertex(3 * t + 2)]});
-  }
-  if (sw.regional && !dopt.regions.empty()) {
-    mesh.attributes_per_triangle = 1;
-    mesh.triangle_attributes.reserve(mesh.triangles.size());
-    for (TriangleId t = 0; t < tr.triangle_slots(); ++t)
-      if (domain.is_inside(t)) mesh.triangle_attributes.push_back(domain.attribute[t]);
-  }
-  if (sw.neighbors) {
-    mesh.neighbors.reserve(mesh.triangles.size());
-    for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
-      if (!domain.is_inside(t)) continue;
-      std::array<std::int64_t, 3> nb{};
-      for (std::uint32_t i = 0; i < 3; ++i) {
-        const TriangleId u = tr.opposite(3 * t + i) / 3;
-        nb[i] = domain.is_inside(u) ? static_cast<std::int64_t>(tri_index[u]) : -1;
+  // Triangles (kept ones, in slot order), on a second thread while this one does the markers,
+  // edges and segments below: both only read the triangulation and write their own members.
+  std::exception_ptr triangles_error;
+  std::thread triangles_thread([&] {
+    try {
+      std::vector<std::uint32_t> tri_index(sw.neighbors ? tr.triangle_slots() : 0, no_index);
+      mesh.triangles.reserve(domain.kept);
+      for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
+        if (!domain.is_inside(t)) continue;
+        if (sw.neighbors) tri_index[t] = static_cast<std::uint32_t>(mesh.triangles.size());
+        mesh.triangles.push_back({out_index[tr.vertex(3 * t)], out_index[tr.vertex(3 * t + 1)], out_index[tr.vertex(3 * t + 2)]});
       }
-      mesh.neighbors.push_back(nb);
+      if (sw.regional && !dopt.regions.empty()) {
+        mesh.attributes_per_triangle = 1;
+        mesh.triangle_attributes.reserve(mesh.triangles.size());
+        for (TriangleId t = 0; t < tr.triangle_slots(); ++t)
+          if (domain.is_inside(t)) mesh.triangle_attributes.push_back(domain.attribute[t]);
+      }
+      if (sw.neighbors) {
+        mesh.neighbors.reserve(mesh.triangles.size());
+        for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
+          if (!domain.is_inside(t)) continue;
+          std::array<std::int64_t, 3> nb{};
+          for (std::uint32_t i = 0; i < 3; ++i) {
+            const TriangleId u = tr.opposite(3 * t + i) / 3;
+            nb[i] = domain.is_inside(u) ? static_cast<std::int64_t>(tri_index[u]) : -1;
+          }
+          mesh.neighbors.push_back(nb);
+        }
+      }
+    } catch (...) {
+      triangles_error = std::current_exception();
     }
-  }
+  });
+  struct Joiner {
+    std::thread& t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } joiner{triangles_thread};
 
   // Markers: an input vertex's own marker; else the marker of a segment through it; else 1 on the
   // boundary of the mesh; else 0. A segment's marker; else 1 on the boundary. (Triangle's rules.)
@@ -411,6 +425,8 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     mesh.regions = input.regions;
   }
 
+  triangles_thread.join();
+  if (triangles_error) std::rethrow_exception(triangles_error);
   if (sw.check) {
     const ValidationReport v = validate(tr);
     if (!v.ok()) throw Error("the triangulation failed validation:\n" + v.summary());

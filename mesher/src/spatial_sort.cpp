@@ -88,18 +88,21 @@ std::uint32_t cell(double v, double lo, double scale, double half_width) {
   return static_cast<std::uint32_t>(std::min(c, top));
 }
 
-// Sorts (key, value) pairs by key (keys below 2^48), stably, by three 16-bit radix passes (a pass
-// whose digit is the same for every key is skipped).
+// Sorts (key, value) pairs by key, stably, by 12-bit radix passes up to the highest key bit (4096
+// counters fit the first-level cache; a pass whose digit is the same for every key is skipped).
 void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& values) {
   const std::size_t n = keys.size();
+  std::uint64_t all = 0;
+  for (const std::uint64_t k : keys) all |= k;
+  const int bits = static_cast<int>(std::bit_width(all));
   std::vector<std::uint64_t> k2(n);
   std::vector<std::uint32_t> v2(n);
-  std::vector<std::uint32_t> count(1u << 16);
-  for (int pass = 0; pass < 3; ++pass) {
-    const int shift = 16 * pass;
+  constexpr int digit = 12;
+  std::vector<std::uint32_t> count(1u << digit);
+  for (int shift = 0; shift < bits; shift += digit) {
     std::fill(count.begin(), count.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i) ++count[(keys[i] >> shift) & 0xffff];
-    if (count[(keys[0] >> shift) & 0xffff] == n) continue;
+    for (std::size_t i = 0; i < n; ++i) ++count[(keys[i] >> shift) & ((1u << digit) - 1)];
+    if (count[(keys[0] >> shift) & ((1u << digit) - 1)] == n) continue;
     std::uint32_t sum = 0;
     for (auto& c : count) {
       const std::uint32_t here = c;
@@ -107,7 +110,7 @@ void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& va
       sum += here;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t slot = count[(keys[i] >> shift) & 0xffff]++;
+      const std::uint32_t slot = count[(keys[i] >> shift) & ((1u << digit) - 1)]++;
       k2[slot] = keys[i];
       v2[slot] = values[i];
     }

@@ -15,11 +15,34 @@
 #include <type_traits>
 #include <unordered_map>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "detail/triangulation_impl.hpp"
 
 namespace gq {
 
 using Impl = TriangulationImpl;
+
+namespace {
+// Asks the kernel for transparent huge pages for a large array that is about to be filled (Linux,
+// where they are often given only on request): far fewer page faults while it fills, and fewer
+// TLB misses in the scattered accesses of point location and insertion. Only a hint.
+template <class T>
+void advise_huge_pages(std::vector<T>& v) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const std::size_t bytes = v.capacity() * sizeof(T);
+  if (bytes < (8u << 20)) return;
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t lo = (begin + huge - 1) & ~(huge - 1), hi = (begin + bytes) & ~(huge - 1);
+  if (hi > lo) (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#else
+  (void)v;
+#endif
+}
+}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Storage
@@ -300,14 +323,6 @@ VertexId Impl::add_vertex(Tr& tr, const Point2& p, VertexKind kind) {
   return static_cast<VertexId>(tr.points_.size() - 1);
 }
 
-namespace {
-struct BoundaryEdge {
-  VertexId a, b;
-  CornerId outer;
-  std::uint32_t label;
-};
-}  // namespace
-
 void Impl::set_exact(Tr& tr, VertexId v, const ExactPoint2& p) {
   if (p.is_representable()) return;
   if (tr.exact_index_.empty()) tr.exact_index_.assign(tr.points_.size(), no_index);
@@ -345,7 +360,7 @@ VertexId Impl::insert_at(Tr& tr, const P& p, const Location& loc, VertexKind kin
   auto& stack = tr.stack_;
   cavity.clear();
   stack.clear();
-  static thread_local std::vector<BoundaryEdge> boundary;
+  auto& boundary = tr.boundary_;  // (members, not thread_local: no TLS lookup per insertion)
   boundary.clear();
 
   cavity.push_back(t0);
@@ -395,7 +410,7 @@ VertexId Impl::insert_at(Tr& tr, const P& p, const Location& loc, VertexKind kin
       v = add_vertex(tr, p, kind);
     }
   }
-  static thread_local std::vector<TriangleId> slots;
+  auto& slots = tr.slots_;
   slots.clear();
   for (std::size_t j = 0; j < m; ++j) {
     if (j < cavity.size()) {
@@ -410,7 +425,7 @@ VertexId Impl::insert_at(Tr& tr, const P& p, const Location& loc, VertexKind kin
   const bool labels = has_labels(tr);
   for (std::size_t j = 0; j < m; ++j) {
     const TriangleId t = slots[j];
-    const BoundaryEdge& e = boundary[j];
+    const auto& e = boundary[j];
     set_triangle(tr, t, v, e.a, e.b);
     link(tr, 3 * t, e.outer);
     if (labels) {
@@ -436,14 +451,190 @@ VertexId Impl::insert_at(Tr& tr, const P& p, const Location& loc, VertexKind kin
       tr.edge_label_[tr.opp_[3 * t + 2]] = l;
     }
   }
-  // Prefer a real triangle as the next walk's start.
+  // The next walk's start: a real triangle; on the hull, one next to the hull (points inserted in
+  // spatial order outside the hull, as on a circle, then reach their hull edge in a step or two
+  // instead of crossing the fan of long chords at v).
   tr.hint_ = 3 * slots[0];
-  for (std::size_t j = 0; j < m; ++j)
-    if (!is_ghost(tr, slots[j])) {
+  bool found_real = false;
+  for (std::size_t j = 0; j < m; ++j) {
+    if (is_ghost(tr, slots[j])) continue;
+    if (!found_real) {
+      tr.hint_ = 3 * slots[j];
+      found_real = true;
+    }
+    if (is_ghost(tr, slots[j + 1 == m ? 0 : j + 1]) || is_ghost(tr, slots[j == 0 ? m - 1 : j - 1])) {
       tr.hint_ = 3 * slots[j];
       break;
     }
+  }
   return v;
+}
+
+VertexId Impl::insert_by_flips(Tr& tr, const Point2& p, const Location& loc, VertexKind kind) {
+  // Applies to a point inside a real triangle, on an edge between two real triangles, or outside
+  // the hull (not on the line of a hull edge).
+  CornerId c0 = no_index, o = no_index;
+  if (loc.kind == Location::outside) return insert_outside_by_flips(tr, p, loc, kind);
+  if (loc.kind == Location::on_edge) {
+    c0 = loc.corner;
+    o = tr.opp_[c0];
+    if (tr.tv_[o] == infinite_vertex || tr.tv_[c0] == infinite_vertex) return no_index;
+  } else if (loc.kind != Location::inside) {
+    return no_index;
+  }
+  const bool labels = has_labels(tr);
+  auto label_of = [&](CornerId c) { return labels ? tr.edge_label_[c] : no_index; };
+  auto& stack = tr.stack_;
+  stack.clear();
+  // The closed fan of triangles (v, a_i, b_i) around v, counterclockwise (b_i == a_{i+1}), each
+  // across its rim edge from `outer` with that edge's label; their rim corners go on the stack.
+  struct Rim {
+    TriangleId t;
+    VertexId a, b;
+    CornerId outer;
+    std::uint32_t label;
+  };
+  auto fan = [&](VertexId v, std::initializer_list<Rim> rims) {
+    for (const Rim& r : rims) {
+      set_triangle(tr, r.t, v, r.a, r.b);
+      link(tr, 3 * r.t, r.outer);
+      if (labels) {
+        tr.edge_label_[3 * r.t] = r.label;
+        tr.edge_label_[3 * r.t + 1] = tr.edge_label_[3 * r.t + 2] = no_index;
+      }
+      stack.push_back(3 * r.t);
+    }
+    const Rim* prev_rim = rims.end() - 1;
+    for (const Rim& r : rims) {
+      link(tr, 3 * prev_rim->t + 1, 3 * r.t + 2);  // the spoke v - a
+      prev_rim = &r;
+    }
+  };
+  VertexId v = no_index;
+  if (c0 == no_index) {
+    // Inside t = (a, b, c): the fan (v, b, c), (v, c, a), (v, a, b).
+    const TriangleId t = loc.triangle;
+    const VertexId a = tr.tv_[3 * t], b = tr.tv_[3 * t + 1], c = tr.tv_[3 * t + 2];
+    const CornerId na = tr.opp_[3 * t], nb = tr.opp_[3 * t + 1], nc = tr.opp_[3 * t + 2];
+    const std::uint32_t la = label_of(3 * t), lb = label_of(3 * t + 1), lc = label_of(3 * t + 2);
+    const TriangleId t1 = new_triangle(tr), t2 = new_triangle(tr);
+    v = add_vertex(tr, p, kind);
+    fan(v, {{t, b, c, na, la}, {t1, c, a, nb, lb}, {t2, a, b, nc, lc}});
+  } else {
+    // On the edge x -> y between (w1, x, y) and (w2, y, x): (v, y, w1), (v, w1, x), (v, x, w2),
+    // (v, w2, y); a constrained edge's segments go to both halves.
+    const VertexId w1 = tr.tv_[c0], x = tr.tv_[next(c0)], y = tr.tv_[prev(c0)], w2 = tr.tv_[o];
+    const CornerId oa = tr.opp_[next(c0)], ob = tr.opp_[prev(c0)], oc = tr.opp_[next(o)], od = tr.opp_[prev(o)];
+    const std::uint32_t la = label_of(next(c0)), lb = label_of(prev(c0)), lc = label_of(next(o)), ld = label_of(prev(o));
+    const std::uint32_t split = label_of(c0);
+    const TriangleId A = tri(c0), C = tri(o), B = new_triangle(tr), D = new_triangle(tr);
+    v = add_vertex(tr, p, kind);
+    fan(v, {{A, y, w1, oa, la}, {B, w1, x, ob, lb}, {C, x, w2, oc, lc}, {D, w2, y, od, ld}});
+    if (split != no_index) {
+      tr.edge_label_[3 * D + 1] = tr.edge_label_[3 * A + 2] = split;
+      const std::uint32_t other = new_label(tr, tr.labels_[split]);
+      tr.edge_label_[3 * B + 1] = tr.edge_label_[3 * C + 2] = other;
+    }
+  }
+  flip_from(tr, v);
+  tr.hint_ = tr.vertex_corner_[v];
+  return v;
+}
+
+VertexId Impl::insert_outside_by_flips(Tr& tr, const Point2& p, const Location& loc, VertexKind kind) {
+  // The ghost triangles whose hull edge p sees (strictly), in order along the hull: from loc's
+  // ghost one way, then the other. A hull edge on p's line: the cavity search handles it.
+  auto infinite_corner = [&](TriangleId g) {
+    CornerId k = 3 * g;
+    while (tr.tv_[k] != infinite_vertex) ++k;
+    return k;
+  };
+  // The finite edge of ghost g runs u = vertex(next(k)) -> w = vertex(prev(k)) (outside on its left).
+  auto sees = [&](TriangleId g) {
+    const CornerId k = infinite_corner(g);
+    return orient(tr, tr.tv_[next(k)], tr.tv_[prev(k)], p);
+  };
+  auto& ghosts = tr.cavity_;
+  ghosts.clear();
+  ghosts.push_back(loc.triangle);
+  // From loc's ghost along the hull, appending the visible ghosts; returns the first unseen one, or
+  // no_index for a hull edge on p's line. Forward: across the edge (w, infinite), faced by the
+  // corner at u (the ghost after w); backward: across (infinite, u), faced by the corner at w.
+  auto walk = [&](bool forward) -> TriangleId {
+    for (TriangleId g = loc.triangle;;) {
+      const CornerId k = infinite_corner(g);
+      const TriangleId h = tri(tr.opp_[forward ? next(k) : prev(k)]);
+      const Sign sd = sees(h);
+      if (sd == Sign::zero) return no_index;
+      if (sd == Sign::negative) return h;
+      ghosts.push_back(h);
+      g = h;
+      if (ghosts.size() > tr.triangle_slots()) return no_index;  // (cannot happen: p sees no whole hull)
+    }
+  };
+  const TriangleId after = walk(true);
+  if (after == no_index) return no_index;
+  std::reverse(ghosts.begin(), ghosts.end());
+  const TriangleId before = walk(false);
+  if (before == no_index) return no_index;
+  // ghosts is now ordered from the one next to `after` to the one next to `before`.
+  const TriangleId h1 = new_triangle(tr), h2 = new_triangle(tr);
+  const VertexId v = add_vertex(tr, p, kind);
+  auto& stack = tr.stack_;
+  stack.clear();
+  // Each visible ghost becomes a real triangle: its infinite vertex becomes v.
+  for (const TriangleId g : ghosts) {
+    const CornerId k = infinite_corner(g);
+    CornerId t0 = 3 * g;
+    VertexId q[3] = {tr.tv_[t0], tr.tv_[t0 + 1], tr.tv_[t0 + 2]};
+    q[k - t0] = v;
+    set_triangle(tr, g, q[0], q[1], q[2]);
+    stack.push_back(k);  // at v, facing the old hull edge
+  }
+  // Two new ghosts close the hull at the ends: across the edge between v and the end vertex of
+  // the first and of the last visible ghost, linked to the unseen ghost beyond and to each other.
+  auto close = [&](TriangleId g, TriangleId h, TriangleId unseen) {
+    // The corner of g facing its edge to v that was linked to `unseen`.
+    for (CornerId c = 3 * g; c < 3 * g + 3; ++c) {
+      const CornerId oc = tr.opp_[c];
+      if (tri(oc) != unseen) continue;
+      const VertexId a = tr.tv_[next(c)], b = tr.tv_[prev(c)];
+      set_triangle(tr, h, b, a, infinite_vertex);  // across a -> b; its corner 2 faces b -> a
+      link(tr, 3 * h + 2, c);
+      if (has_labels(tr)) tr.edge_label_[3 * h] = tr.edge_label_[3 * h + 1] = tr.edge_label_[3 * h + 2] = no_index;
+      // The edge (end vertex, infinite) goes to the unseen ghost; (v, infinite) to the other new ghost.
+      const VertexId end = a == v ? b : a;
+      // corner 0 (at b) faces a -> infinite; corner 1 (at a) faces infinite -> b.
+      link(tr, end == a ? 3 * h + 0 : 3 * h + 1, oc);
+      return end == a ? 3 * h + 1 : 3 * h + 0;  // the corner facing the edge (v, infinite)
+    }
+    throw Error("triangulation: hull insertion lost a ghost (internal error)");
+  };
+  const CornerId e1 = close(ghosts.front(), h1, after), e2 = close(ghosts.back(), h2, before);
+  link(tr, e1, e2);
+  flip_from(tr, v);
+  tr.hint_ = tr.opp_[3 * h1 + 2];  // the real triangle on a new hull edge at v
+  return v;
+}
+
+void Impl::flip_from(Tr& tr, VertexId v) {
+  // Lawson's flips of the edges opposite v (each corner on the stack is at v).
+  auto& stack = tr.stack_;
+  const bool labels = has_labels(tr);
+  while (!stack.empty()) {
+    const CornerId c = stack.back();
+    stack.pop_back();
+    if (labels && tr.edge_label_[c] != no_index) continue;
+    const CornerId oc = tr.opp_[c];
+    const VertexId z = tr.tv_[oc];
+    if (z == infinite_vertex) continue;
+    if (in_circle_sign(tr, v, tr.tv_[next(c)], tr.tv_[prev(c)], z) != Sign::positive) continue;
+    // (v, x, y) and (z, y, x) become (v, x, z) and (z, y, v).
+    const TriangleId t = tri(c), u = tri(oc);
+    flip(tr, c);
+    stack.push_back(3 * t);      // faces x - z
+    stack.push_back(3 * u + 2);  // faces z - y
+  }
 }
 
 template Location Impl::locate<Point2>(const Tr&, const Point2&, CornerId, std::uint64_t&);
@@ -500,7 +691,8 @@ VertexId Impl::insert_point(Tr& tr, const Point2& p, VertexKind kind, bool* crea
   const Location loc = locate(tr, p, tr.hint_, tr.walk_rng_);
   if (loc.kind == Location::on_vertex) return tr.tv_[loc.corner];
   if (created != nullptr) *created = true;
-  return insert_at(tr, p, loc, kind);
+  const VertexId v = insert_by_flips(tr, p, loc, kind);
+  return v != no_index ? v : insert_at(tr, p, loc, kind);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -521,6 +713,10 @@ void Triangulation::insert(std::span<const Point2> points, std::span<VertexId> o
   vertex_corner_.reserve(vertex_corner_.size() + points.size());
   tv_.reserve(tv_.size() + 6 * points.size() + 12);
   opp_.reserve(opp_.size() + 6 * points.size() + 12);
+  advise_huge_pages(points_);
+  advise_huge_pages(vertex_corner_);
+  advise_huge_pages(tv_);
+  advise_huge_pages(opp_);
   const std::size_t report_every = 1u << 14;
   // The points are read in spatial order, so from all over the input array: fetch each a few
   // insertions ahead (a cache miss inside the insertion would stall it; prefetched, they overlap).

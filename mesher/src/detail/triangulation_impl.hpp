@@ -120,6 +120,13 @@ struct TriangulationImpl {
   // `existing` (a vertex already stored with coordinates p but not yet in any triangle).
   template <class P>
   static VertexId insert_at(Tr& tr, const P& p, const Location& loc, VertexKind kind, VertexId existing = no_index);
+  // Inserts p inside a real triangle or on an edge between two real triangles by splitting it and
+  // Lawson's flips (fewer in-circle tests than a cavity search); no_index (nothing done) for the
+  // other locations, which insert_at handles.
+  static VertexId insert_by_flips(Tr& tr, const Point2& p, const Location& loc, VertexKind kind);
+  static VertexId insert_outside_by_flips(Tr& tr, const Point2& p, const Location& loc, VertexKind kind);
+  // Lawson's flips from the corners on stack_ (all at v, facing the edges opposite v).
+  static void flip_from(Tr& tr, VertexId v);
   static VertexId add_vertex(Tr& tr, const Point2& p, VertexKind kind);
   // Stores p as the exact point of v (nothing when p is a double: then it is points_[v] already).
   static void set_exact(Tr& tr, VertexId v, const ExactPoint2& p);

@@ -4,7 +4,10 @@
 #include <gq/io/triangle_format.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "io_test_support.hpp"
 
@@ -40,6 +43,108 @@ BOOST_AUTO_TEST_CASE(reads_points_attributes_markers_and_lines) {
   BOOST_TEST(in.segments.empty());
   BOOST_TEST(in.source == "box.node");
   BOOST_TEST(in.points_source == "box.node");
+}
+
+// A big file is parsed in two halves on two threads: the result must be the one-pass result in
+// every respect, and every error found and placed exactly as in one pass, wherever it is.
+namespace big {
+struct Text {
+  std::string text;
+  std::vector<Point2> points;
+  std::vector<std::size_t> lines;
+};
+// n vertices numbered from `first`, with two attributes and a marker, comments and blank lines
+// sprinkled in; line numbers of the vertex lines recorded.
+Text make(std::size_t n, int first) {
+  Text t;
+  std::size_t line = 1;
+  t.text = "# a big node file\n";
+  ++line;
+  t.text += std::to_string(n) + " 2 2 1\n";
+  ++line;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % 997 == 0) {
+      t.text += "\n   # comment\n";
+      line += 2;
+    }
+    const double x = static_cast<double>(i) * 0.001 + 0.1, y = 1.0 / (static_cast<double>(i) + 3.0);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %zu -%zu.5 %d\n", i + static_cast<std::size_t>(first), x, y, i, i,
+                  static_cast<int>(i % 3));
+    t.text += buf;
+    t.points.push_back({x, y});
+    t.lines.push_back(line++);
+  }
+  return t;
+}
+// The line number and text of the line holding vertex i.
+std::size_t line_of(const Text& t, std::size_t i) { return t.lines[i]; }
+void replace_line(Text& t, std::size_t i, const std::string& with) {
+  std::size_t pos = 0;
+  for (std::size_t l = 1; l < t.lines[i]; ++l) pos = t.text.find('\n', pos) + 1;
+  const std::size_t end = t.text.find('\n', pos);
+  t.text.replace(pos, end - pos, with);
+}
+}  // namespace big
+
+BOOST_AUTO_TEST_CASE(big_files_parse_in_two_halves_exactly_as_in_one_pass) {
+  for (const int first : {0, 1}) {
+    const big::Text t = big::make(120000, first);
+    BOOST_REQUIRE_GT(t.text.size(), 2u << 20);
+    const PlanarInput in = parse_node(t.text, "big.node");
+    BOOST_TEST(in.first_index == first);
+    BOOST_REQUIRE_EQUAL(in.points.size(), t.points.size());
+    bool same = true;
+    for (std::size_t i = 0; i < t.points.size() && same; ++i) same = in.points[i] == t.points[i];
+    BOOST_TEST(same);
+    BOOST_TEST(in.point_lines == t.lines, boost::test_tools::per_element());
+    BOOST_REQUIRE_EQUAL(in.point_attributes.size(), 2 * t.points.size());
+    BOOST_TEST(in.point_attributes[2 * 100000] == 100000.0);
+    BOOST_TEST(in.point_attributes[2 * 100000 + 1] == -100000.5);
+    BOOST_TEST(in.point_markers[100001] == static_cast<int>(100001 % 3));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(big_files_report_errors_in_either_half_at_their_line) {
+  const std::size_t n = 120000;
+  struct Bad {
+    std::size_t vertex;
+    std::string line;
+    std::string expect;  // in the message
+  };
+  const std::vector<Bad> cases{
+      {10, "11 0.5 zz 1 2 0", "zz"},                        // first half: malformed number
+      {90000, "90001 0.5 zz 1 2 0", "zz"},                  // second half: malformed number
+      {90000, "90005 0.5 0.5 1 2 0", "expected 90001"},     // second half: numbering
+      {n - 1, std::to_string(n) + " 0.5 0.5 1 2", "marker"},  // the very last line: missing marker
+  };
+  for (const Bad& b : cases) {
+    big::Text t = big::make(n, 1);
+    big::replace_line(t, b.vertex, b.line);
+    try {
+      (void)parse_node(t.text, "big.node");
+      BOOST_ERROR("no error for a bad vertex " << b.vertex);
+    } catch (const InputError& e) {
+      BOOST_TEST_MESSAGE(e.what());
+      BOOST_TEST(e.line() == big::line_of(t, b.vertex));
+      BOOST_TEST(std::string(e.what()).find(b.expect) != std::string::npos, e.what());
+    }
+  }
+  // Cut short in the second half: "file ends after 110000 of 120000 vertices".
+  big::Text t = big::make(n, 1);
+  std::size_t pos = 0;
+  for (std::size_t l = 1; l < t.lines[110000]; ++l) pos = t.text.find('\n', pos) + 1;
+  t.text.resize(pos);
+  try {
+    (void)parse_node(t.text, "big.node");
+    BOOST_ERROR("no error for a truncated big file");
+  } catch (const InputError& e) {
+    BOOST_TEST(std::string(e.what()).find("110000 of 120000") != std::string::npos, e.what());
+  }
+  // Text after the section is not read, in one pass or in two.
+  big::Text u = big::make(n, 1);
+  u.text += "garbage that is not a vertex line\n";
+  BOOST_TEST(parse_node(u.text, "big.node").points.size() == n);
 }
 
 BOOST_AUTO_TEST_CASE(zero_based_numbering_is_taken_from_the_first_vertex) {

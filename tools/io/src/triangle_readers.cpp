@@ -10,7 +10,10 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <cstring>
+#include <thread>
 #include <utility>
+#include <vector>
 
 #include "text_scan.hpp"
 
@@ -116,21 +119,29 @@ VertexHeader read_vertex_header(LineReader& lines, const std::string& source) {
   return h;
 }
 
-// The vertex lines announced by `h`, appended to `out` (which has none yet).
-void read_vertices(LineReader& lines, const std::string& source, const VertexHeader& h, PlanarInput& out) {
-  out.attributes_per_point = h.attributes;
-  out.has_point_markers = h.markers;
-  // The shortest vertex line is "0 0 0" and a line break.
-  const std::size_t reserve = reservable(h.count, lines, 6);
-  out.points.reserve(reserve);
-  out.point_lines.reserve(reserve);
-  out.point_attributes.reserve(reservable_values(h.count, h.attributes, lines));
-  if (h.markers) out.point_markers.reserve(reserve);
+// One vertex line from its coordinates on (the number has been read): x, y, attributes, marker.
+void read_vertex_fields(LineParser& f, const VertexHeader& h, PlanarInput& out) {
+  const double x = f.real("x coordinate");
+  const double y = f.real("y coordinate");
+  out.points.push_back({x, y});
+  for (std::size_t a = 0; a < h.attributes; ++a) out.point_attributes.push_back(f.real("attribute", a + 1));
+  if (h.markers) out.point_markers.push_back(read_marker(f));
+}
 
-  std::int64_t first = 0;
-  for (std::size_t k = 0; k < h.count; ++k) {
+// Vertex lines k0, k0 + 1, ... of the section announced by `h`, appended to `out`, until `h.count`
+// or, when `stop_at_end`, the end of the text (no error there). Returns the next k.
+std::size_t read_vertex_lines(LineReader& lines, const std::string& source, const VertexHeader& h, PlanarInput& out,
+                              std::size_t k0, bool stop_at_end) {
+  std::int64_t first = out.first_index;
+  std::size_t k = k0;
+  for (; k < h.count; ++k) {
     const std::int64_t number = first + static_cast<std::int64_t>(k);
-    const Line line = section_line(lines, source, Item::of("vertex", number), k, h.count, "vertices", h.line);
+    Line line;
+    if (stop_at_end) {
+      if (!lines.next(line)) break;
+    } else {
+      line = section_line(lines, source, Item::of("vertex", number), k, h.count, "vertices", h.line);
+    }
     LineParser f(line, source, Item::of("vertex", number));
     if (k == 0) {
       // The first vertex's number decides the numbering, as in Triangle.
@@ -141,21 +152,115 @@ void read_vertices(LineReader& lines, const std::string& source, const VertexHea
         throw InputError(source, line.number, integer ? Item::of("vertex", v).text() : "vertex",
                          "the first vertex must be numbered 0 or 1, not " + detail::quoted(field));
       first = v;
+      out.first_index = static_cast<int>(first);
       f.set_item(Item::of("vertex", first));
     } else {
       const std::int64_t v = f.integer("vertex number");
-      if (v != number)
-        f.fail("numbered " + std::to_string(v) + ", expected " + std::to_string(number) +
+      if (v != first + static_cast<std::int64_t>(k))
+        f.fail("numbered " + std::to_string(v) + ", expected " + std::to_string(first + static_cast<std::int64_t>(k)) +
                " (vertices are numbered consecutively from " + std::to_string(first) + ")");
     }
-    const double x = f.real("x coordinate");
-    const double y = f.real("y coordinate");
-    out.points.push_back({x, y});
-    for (std::size_t a = 0; a < h.attributes; ++a) out.point_attributes.push_back(f.real("attribute", a + 1));
-    if (h.markers) out.point_markers.push_back(read_marker(f));
+    read_vertex_fields(f, h, out);
     out.point_lines.push_back(line.number);
   }
-  out.first_index = static_cast<int>(first);
+  return k;
+}
+
+void reserve_vertices(const LineReader& lines, const VertexHeader& h, PlanarInput& out) {
+  out.attributes_per_point = h.attributes;
+  out.has_point_markers = h.markers;
+  // The shortest vertex line is "0 0 0" and a line break.
+  const std::size_t reserve = reservable(h.count, lines, 6);
+  out.points.reserve(reserve);
+  out.point_lines.reserve(reserve);
+  out.point_attributes.reserve(reservable_values(h.count, h.attributes, lines));
+  if (h.markers) out.point_markers.reserve(reserve);
+}
+
+// The vertex lines announced by `h`, appended to `out` (which has none yet).
+void read_vertices(LineReader& lines, const std::string& source, const VertexHeader& h, PlanarInput& out) {
+  reserve_vertices(lines, h, out);
+  out.first_index = 0;
+  read_vertex_lines(lines, source, h, out, 0, false);
+}
+
+// The same for a text that ends with the vertex section (a .node file), parsed in two halves at
+// once: this thread reads the first half as usual, a second thread the vertex lines of the second
+// half on speculation (their numbers are checked afterwards). Any irregularity there (a bad line,
+// a wrong number, too few lines) makes this return false with `out` untouched, and the caller
+// parses the whole section again in one pass, which finds and reports it exactly as always.
+bool read_vertices_in_halves(const LineReader& lines, const std::string& source, const VertexHeader& h, PlanarInput& out,
+                             std::string_view rest) {
+  const char* mid = rest.data() + rest.size() / 2;
+  const auto* nl = static_cast<const char*>(std::memchr(mid, '\n', static_cast<std::size_t>(rest.data() + rest.size() - mid)));
+  if (nl == nullptr) return false;
+  const std::string_view a(rest.data(), static_cast<std::size_t>(nl + 1 - rest.data()));
+  const std::string_view b(nl + 1, static_cast<std::size_t>(rest.data() + rest.size() - (nl + 1)));
+
+  struct Half {
+    PlanarInput data;
+    std::vector<std::int64_t> numbers;  // of the complete lines
+  } second;
+  std::thread helper([&] {
+    try {
+      LineReader lb(b);
+      second.data.attributes_per_point = h.attributes;
+      second.data.has_point_markers = h.markers;
+      Line line;
+      while (lb.next(line)) {
+        LineParser f(line, source, Item::named("vertex"));
+        const std::int64_t number = f.integer("vertex number");
+        read_vertex_fields(f, h, second.data);
+        second.numbers.push_back(number);
+        second.data.point_lines.push_back(line.number);
+      }
+    } catch (...) {
+      // Lines from the failing one on are not read; whether that matters is decided below.
+    }
+  });
+  PlanarInput first;
+  std::size_t k = 0;
+  bool ok = true;
+  std::size_t lines_in_a = 0;
+  try {
+    LineReader la(a);
+    reserve_vertices(lines, h, first);
+    first.first_index = 0;
+    k = read_vertex_lines(la, source, h, first, 0, true);
+    lines_in_a = la.next_line_number() - 1;
+  } catch (...) {
+    ok = false;
+  }
+  helper.join();
+  if (!ok || k == 0 || k == h.count) return false;
+  const std::size_t need = h.count - k;
+  // Fewer complete lines than needed (a bad line among them, or the file ends): the one-pass parse
+  // reports it. A bad line after the needed ones is text after the section, which the one-pass
+  // parse does not read either.
+  if (second.numbers.size() < need) return false;
+  for (std::size_t j = 0; j < need; ++j)
+    if (second.numbers[j] != first.first_index + static_cast<std::int64_t>(k + j)) return false;
+  // Line numbers: the first half's count from the line after the header, the second half's from
+  // the line after the first half.
+  const std::size_t base = lines.next_line_number() - 1;
+  for (std::size_t& n : first.point_lines) n += base;
+  const std::size_t offset = base + lines_in_a;
+  first.points.insert(first.points.end(), second.data.points.begin(), second.data.points.begin() + static_cast<std::ptrdiff_t>(need));
+  const std::size_t na = h.attributes * need;
+  first.point_attributes.insert(first.point_attributes.end(), second.data.point_attributes.begin(),
+                                second.data.point_attributes.begin() + static_cast<std::ptrdiff_t>(na));
+  if (h.markers)
+    first.point_markers.insert(first.point_markers.end(), second.data.point_markers.begin(),
+                               second.data.point_markers.begin() + static_cast<std::ptrdiff_t>(need));
+  for (std::size_t j = 0; j < need; ++j) first.point_lines.push_back(second.data.point_lines[j] + offset);
+  out.points = std::move(first.points);
+  out.point_attributes = std::move(first.point_attributes);
+  out.point_markers = std::move(first.point_markers);
+  out.point_lines = std::move(first.point_lines);
+  out.attributes_per_point = h.attributes;
+  out.has_point_markers = h.markers;
+  out.first_index = first.first_index;
+  return true;
 }
 
 void read_segments(LineReader& lines, const std::string& source, PlanarInput& out) {
@@ -225,6 +330,11 @@ PlanarInput parse_node(std::string_view text, const std::string& source) {
   out.source = source;
   out.points_source = source;
   const VertexHeader h = read_vertex_header(lines, source);
+  // A big file (nothing follows its vertices) is parsed in two halves on two threads.
+  constexpr std::size_t two_threads_from = 1u << 20;  // bytes
+  if (lines.remaining() >= two_threads_from && h.count >= 4096 &&
+      read_vertices_in_halves(lines, source, h, out, text.substr(text.size() - lines.remaining())))
+    return out;
   read_vertices(lines, source, h, out);
   return out;
 }

@@ -277,7 +277,13 @@ class Triangulation {
   std::uint64_t walk_rng_ = 0x9e3779b97f4a7c15ull;
 
   // Scratch (kept to avoid reallocation).
-  std::vector<std::uint32_t> stack_, cavity_, boundary_;
+  struct CavityEdge {
+    VertexId a, b;
+    CornerId outer;
+    std::uint32_t label;
+  };
+  std::vector<std::uint32_t> stack_, cavity_, slots_;
+  std::vector<CavityEdge> boundary_;
   std::vector<std::uint8_t> in_cavity_;
 
   friend struct TriangulationImpl;
