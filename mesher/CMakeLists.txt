@@ -13,6 +13,7 @@ set_target_properties(gq_mesher PROPERTIES EXPORT_NAME mesher OUTPUT_NAME gq_mes
 target_include_directories(gq_mesher PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gq_mesher PUBLIC gq::kernel)
+find_package(Threads REQUIRED)
+target_link_libraries(gq_mesher PUBLIC gq::kernel PRIVATE Threads::Threads)
 gq_target_options(gq_mesher)
 target_compile_definitions(gq_mesher PRIVATE GQ_VERSION_STRING="${PROJECT_VERSION}")

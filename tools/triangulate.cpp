@@ -17,7 +17,6 @@
 #include <gq/mesher/validate.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +29,9 @@
 #include <unordered_map>
 
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace gq::tools {
 
@@ -199,6 +201,12 @@ std::string triangulate_help() {
 }
 
 int run_triangulate(const std::vector<std::string_view>& args) {
+#if defined(__GLIBC__)
+  // Big arrays straight from the system and back to it when freed: glibc otherwise raises its
+  // mmap threshold after the first big free, and later big arrays stay resident after they are
+  // freed (which decides the peak memory of a large run by several MB, depending on the order).
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
   Switches sw;
   if (!parse(args, sw)) return 2;
   const auto t_start = std::chrono::steady_clock::now();
@@ -216,6 +224,11 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   say("Opening " + in_path + ".");
   io::PlanarInput input = sw.poly ? io::read_poly(in_path) : io::read_node(in_path);
   const double t_read = seconds_since(t_start);
+#if defined(__GLIBC__)
+  // The reader's second thread freed its buffers into its own malloc arena: give them back to the
+  // system before the big arrays of the triangulation are allocated (else they stay resident).
+  malloc_trim(0);
+#endif
 
   // Build.
   const auto t_build0 = std::chrono::steady_clock::now();
@@ -230,6 +243,7 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   Triangulation tr;
   // A progress bar on stderr for long work, when stderr is a terminal.
   Budget budget;
+  budget.threads = 2;  // the spatial sort of a big input on two threads
   const bool bar = !sw.quiet && isatty(2) != 0 && input.points.size() + 8 * input.segments.size() > 200000;
   if (bar) {
     budget.progress = [](double f) {
@@ -443,9 +457,8 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   wopt.first_index = sw.zero_based ? 0 : 1;
   wopt.generated_by = sw.command_line;
   const std::string out = output_base(base, sw.no_iteration);
-  // The files are independent: format and write them on two threads (the .node and .ele of a big
-  // mesh take about as long each). Messages come first, in order; on an error the first failing
-  // file's error (in this order) is reported and every file this run wrote is removed.
+  // One file after the other: each writer formats on two threads already (and two at once would
+  // hold twice the buffers). On an error the files this run wrote are removed.
   std::vector<std::pair<std::string, std::function<void(const std::string&)>>> jobs;
   if (!sw.no_node) jobs.emplace_back(out + ".node", [&](const std::string& p) { io::write_node(p, mesh, wopt); });
   if (!sw.no_ele) jobs.emplace_back(out + ".ele", [&](const std::string& p) { io::write_ele(p, mesh, wopt); });
@@ -456,29 +469,12 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   if (!sw.vtk.empty()) jobs.emplace_back(sw.vtk, [&](const std::string& p) { io::write_vtk(p, mesh); });
   if (!sw.msh.empty()) jobs.emplace_back(sw.msh, [&](const std::string& p) { io::write_msh(p, mesh); });
   if (!sw.obj.empty()) jobs.emplace_back(sw.obj, [&](const std::string& p) { io::write_obj(p, mesh, sw.command_line); });
-  for (const auto& job : jobs) say("Writing " + job.first + ".");
-  std::vector<std::exception_ptr> errors(jobs.size());
-  std::atomic<std::size_t> next_job{0};
-  auto worker = [&] {
-    for (std::size_t i; (i = next_job.fetch_add(1)) < jobs.size();) {
-      try {
-        jobs[i].second(jobs[i].first);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  {
-    std::thread helper;
-    if (jobs.size() > 1) helper = std::thread(worker);
-    worker();
-    if (helper.joinable()) helper.join();
-  }
   OutputFiles files;
-  for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (!errors[i]) files.add(jobs[i].first);
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  for (const auto& [path, write] : jobs) {
+    say("Writing " + path + ".");
+    write(path);
+    files.add(path);
+  }
   files.commit();
   const double t_write = seconds_since(t_write0);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <thread>
 #include <vector>
 
 #include "detail/triangulation_impl.hpp"
@@ -88,21 +89,25 @@ std::uint32_t cell(double v, double lo, double scale, double half_width) {
   return static_cast<std::uint32_t>(std::min(c, top));
 }
 
-// Sorts (key, value) pairs by key, stably, by 12-bit radix passes up to the highest key bit (4096
-// counters fit the first-level cache; a pass whose digit is the same for every key is skipped).
-void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& values) {
-  const std::size_t n = keys.size();
+// Sorts the n (key, value) pairs at k, v by key, stably, by 12-bit radix passes up to the highest
+// key bit (4096 counters fit the first-level cache; a pass whose digit is the same for every key is
+// skipped), using sk, sv (n each) as scratch. The result is at k, v.
+void radix_sort(std::uint64_t* k, std::uint32_t* v, std::uint64_t* sk, std::uint32_t* sv, std::size_t n) {
+  if (n < 2) return;
   std::uint64_t all = 0;
-  for (const std::uint64_t k : keys) all |= k;
+  for (std::size_t i = 0; i < n; ++i) all |= k[i];
   const int bits = static_cast<int>(std::bit_width(all));
-  std::vector<std::uint64_t> k2(n);
-  std::vector<std::uint32_t> v2(n);
   constexpr int digit = 12;
-  std::vector<std::uint32_t> count(1u << digit);
+  constexpr std::uint64_t mask = (1u << digit) - 1;
+  std::uint32_t count[1u << digit];
+  std::uint64_t* from_k = k;
+  std::uint32_t* from_v = v;
+  std::uint64_t* to_k = sk;
+  std::uint32_t* to_v = sv;
   for (int shift = 0; shift < bits; shift += digit) {
-    std::fill(count.begin(), count.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i) ++count[(keys[i] >> shift) & ((1u << digit) - 1)];
-    if (count[(keys[0] >> shift) & ((1u << digit) - 1)] == n) continue;
+    std::fill(std::begin(count), std::end(count), 0u);
+    for (std::size_t i = 0; i < n; ++i) ++count[(from_k[i] >> shift) & mask];
+    if (count[(from_k[0] >> shift) & mask] == n) continue;
     std::uint32_t sum = 0;
     for (auto& c : count) {
       const std::uint32_t here = c;
@@ -110,18 +115,66 @@ void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& va
       sum += here;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t slot = count[(keys[i] >> shift) & ((1u << digit) - 1)]++;
+      const std::uint32_t slot = count[(from_k[i] >> shift) & mask]++;
+      to_k[slot] = from_k[i];
+      to_v[slot] = from_v[i];
+    }
+    std::swap(from_k, to_k);
+    std::swap(from_v, to_v);
+  }
+  if (from_k != k) {
+    std::copy(from_k, from_k + n, k);
+    std::copy(from_v, from_v + n, v);
+  }
+}
+
+void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& values) {
+  std::vector<std::uint64_t> k2(keys.size());
+  std::vector<std::uint32_t> v2(keys.size());
+  radix_sort(keys.data(), values.data(), k2.data(), v2.data(), keys.size());
+}
+
+// The same order as radix_sort over the whole keys, on two threads: a stable counting pass by
+// round (the bits above the Hilbert index), then each round sorted by its Hilbert index, the last
+// (largest, about half of the points) round on one thread and the others on the other.
+void radix_sort_by_rounds(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& values) {
+  const std::size_t n = keys.size();
+  const int low = 2 * hilbert_order;
+  std::uint64_t top = 0;
+  for (const std::uint64_t k : keys) top = std::max(top, k >> low);
+  std::vector<std::size_t> start(static_cast<std::size_t>(top) + 2, 0);
+  for (const std::uint64_t k : keys) ++start[static_cast<std::size_t>(k >> low) + 1];
+  for (std::size_t r = 1; r < start.size(); ++r) start[r] += start[r - 1];
+  std::vector<std::uint64_t> k2(n);
+  std::vector<std::uint32_t> v2(n);
+  {
+    std::vector<std::size_t> at(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t slot = at[static_cast<std::size_t>(keys[i] >> low)]++;
       k2[slot] = keys[i];
       v2[slot] = values[i];
     }
-    keys.swap(k2);
-    values.swap(v2);
   }
+  // Each round in place, with the same range of the first arrays (free now) as scratch.
+  auto sort_rounds = [&](std::size_t r0, std::size_t r1) {
+    for (std::size_t r = r0; r < r1; ++r) {
+      const std::size_t b = start[r], e = start[r + 1];
+      radix_sort(k2.data() + b, v2.data() + b, keys.data() + b, values.data() + b, e - b);
+    }
+  };
+  const std::size_t rounds = start.size() - 1;
+  {
+    std::thread last([&] { sort_rounds(rounds - 1, rounds); });
+    sort_rounds(0, rounds - 1);
+    last.join();
+  }
+  keys.swap(k2);
+  values.swap(v2);
 }
 
 }  // namespace
 
-std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::uint64_t seed) {
+std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::uint64_t seed, unsigned threads) {
   const std::size_t n = points.size();
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
@@ -150,7 +203,10 @@ std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::ui
     const Point2& p = points[i];
     keys[i] = (round << (2 * hilbert_order)) | hilbert_index(cell(p.x, lx, scale, half_width), cell(p.y, ly, scale, half_width));
   }
-  radix_sort(keys, order);
+  if (threads >= 2 && n >= (std::size_t{1} << 16))
+    radix_sort_by_rounds(keys, order);
+  else
+    radix_sort(keys, order);
   return order;
 }
 

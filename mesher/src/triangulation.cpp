@@ -707,7 +707,7 @@ void Triangulation::insert(std::span<const Point2> points, std::span<VertexId> o
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!is_finite(points[i]))
       throw InputError("<input>", 0, "vertex " + std::to_string(i), "non-finite coordinate (NaN or Inf)");
-  const std::vector<std::uint32_t> order = spatial_order(points, 0x5eed);
+  const std::vector<std::uint32_t> order = spatial_order(points, 0x5eed, budget.threads);
   points_.reserve(points_.size() + points.size());
   kinds_.reserve(kinds_.size() + points.size());
   vertex_corner_.reserve(vertex_corner_.size() + points.size());

@@ -63,6 +63,20 @@ BOOST_AUTO_TEST_CASE(the_same_input_builds_the_same_triangulation) {
   BOOST_CHECK(sa1.triangles != sb1.triangles);
 }
 
+BOOST_AUTO_TEST_CASE(a_two_thread_spatial_sort_builds_the_same_triangulation) {
+  // Budget::threads = 2 sorts a large batch on two threads: the same insertion order, so the same
+  // vertex ids and triangles as with one thread.
+  Rng rng(702);
+  const Input a = random_input(rng, sized(80000, 70000), sized(200, 50));
+  Budget two;
+  two.threads = 2;
+  const Triangulation t1 = Triangulation::build(a.points, a.segments);
+  const Triangulation t2 = Triangulation::build(a.points, a.segments, nullptr, two);
+  BOOST_CHECK(t1.triangles() == t2.triangles());
+  BOOST_CHECK(snapshot(t1, a.segments.size()) == snapshot(t2, a.segments.size()));
+  BOOST_CHECK_GT(t1.real_triangle_count(), 100000u);
+}
+
 BOOST_AUTO_TEST_CASE(the_same_operations_give_the_same_triangulation) {
   // Build, batch and single insertions, segments, splits and removals, twice.
   auto run = [](std::uint64_t seed) {

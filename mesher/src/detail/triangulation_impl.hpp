@@ -171,6 +171,7 @@ inline std::uint32_t next_random(std::uint64_t& state) noexcept {
 
 // Spatial order for batch insertion (spatial_sort.cpp): a permutation of 0 .. points.size() - 1,
 // rounds of a biased randomized insertion order, Hilbert-curve order inside each round.
-std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::uint64_t seed);
+// threads >= 2: on two threads for large inputs (the same permutation).
+std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::uint64_t seed, unsigned threads = 1);
 
 }  // namespace gq

@@ -36,7 +36,7 @@ std::string temporary_name(const std::string& name, unsigned attempt) {
 
 }  // namespace
 
-std::string read_file(const std::string& path) {
+FileText read_file_text(const std::string& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (fs::is_directory(status)) throw InputError(path, 0, "", "cannot read: it is a directory");
@@ -51,18 +51,26 @@ std::string read_file(const std::string& path) {
 
   // One read of the size the file system reports (plus one byte, to see the end at once); more only
   // when the file grew or its size was unknown (a pipe).
-  std::string text(expected + 1, '\0');
-  std::size_t size = 0;
+  FileText text;
+  std::size_t capacity = expected + 1;
+  text.data_.reset(new char[capacity]);
   for (;;) {
-    if (size == text.size()) text.resize(text.size() < 4096 ? 4096 : 2 * text.size());
-    const std::size_t got = std::fread(text.data() + size, 1, text.size() - size, f.get());
-    size += got;
+    if (text.size_ == capacity) {
+      const std::size_t grown = capacity < 4096 ? 4096 : 2 * capacity;
+      std::unique_ptr<char[]> bigger(new char[grown]);
+      std::memcpy(bigger.get(), text.data_.get(), text.size_);
+      text.data_ = std::move(bigger);
+      capacity = grown;
+    }
+    const std::size_t got = std::fread(text.data_.get() + text.size_, 1, capacity - text.size_, f.get());
+    text.size_ += got;
     if (got == 0) break;
   }
   if (std::ferror(f.get())) throw InputError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
-  text.resize(size);
   return text;
 }
+
+std::string read_file(const std::string& path) { return std::string(read_file_text(path).view()); }
 
 void write_file_atomically(const std::string& path, std::string_view content) {
   detail::AtomicFile file(path);

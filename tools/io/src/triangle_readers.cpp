@@ -475,7 +475,7 @@ NeighborList parse_neigh(std::string_view text, const std::string& source, std::
   return out;
 }
 
-PlanarInput read_node(const std::string& path) { return parse_node(read_file(path), path); }
+PlanarInput read_node(const std::string& path) { return parse_node(read_file_text(path).view(), path); }
 
 std::string node_path_for_poly(const std::string& poly_path) {
   constexpr std::string_view ext = ".poly";
@@ -485,11 +485,11 @@ std::string node_path_for_poly(const std::string& poly_path) {
 }
 
 PlanarInput read_poly(const std::string& path) {
-  return parse_poly(read_file(path), path, [&path] { return read_node(node_path_for_poly(path)); });
+  return parse_poly(read_file_text(path).view(), path, [&path] { return read_node(node_path_for_poly(path)); });
 }
 
 ElementList read_ele(const std::string& path, std::size_t vertex_count, int first_index) {
-  return parse_ele(read_file(path), path, vertex_count, first_index);
+  return parse_ele(read_file_text(path).view(), path, vertex_count, first_index);
 }
 
 EdgeList read_edge(const std::string& path, std::size_t vertex_count, int first_index) {

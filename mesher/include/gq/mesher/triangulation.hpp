@@ -70,6 +70,9 @@ struct Budget {
   /// before each point and between segments (so a segment's own crossings complete).
   std::size_t max_vertices = 0;
   ProgressCallback progress;
+  /// Threads a batch insertion may use (1: only the caller's). With 2 or more, the spatial sort of
+  /// a large batch runs on two threads; the result is the same.
+  unsigned threads = 1;
 };
 
 /// What Build did with the input beyond triangulating it. Every repair is counted here; nothing is
