@@ -2,7 +2,7 @@
 # cli_bench.sh: the file-to-file benchmark. Times `gqmesh FILE.node` against the CGAL program
 # `gq_cgal_triangulate_node FILE.node` (Delaunay_triangulation_2<Epick>, bench/cgal_triangulate_node.cpp):
 # both read the Triangle .node file and write FILE.1.node and FILE.1.ele. Each program runs R times
-# (default 3) under /usr/bin/time -v; the table gives the minimum elapsed (wall clock) time and the
+# (default 3, the two alternating) under /usr/bin/time -v; the table gives the minimum elapsed (wall clock) time and the
 # largest peak RSS ("Maximum resident set size") of the runs, the ratios gqmesh/CGAL, and whether the
 # two .1.ele files hold the same triangles.
 #
@@ -82,31 +82,36 @@ else
   fi
 fi
 
-# run_prog NAME EXE: R runs on a private copy of the input; sets best_s, peak_kb, tris, status.
-run_prog() {
-  local name=$1 exe=$2 dir=$scratch/$1 r elapsed kb s
+# The programs' runs alternate (CGAL run 1, gqmesh run 1, CGAL run 2, ...), so that a slow spell of
+# the machine hits both alike. Per program NAME: best[NAME] (s), peak[NAME] (kB), stat[NAME].
+declare -A best peak stat
+prepare() {  # prepare NAME: a private copy of the input
+  local dir=$scratch/$1
   mkdir -p "$dir"
   ln -f "$input" "$dir/in.node" 2>/dev/null || cp "$input" "$dir/in.node"
   cat "$dir/in.node" > /dev/null  # warm the page cache for every run alike
-  best_s="" peak_kb=0 status=ok
-  for ((r = 1; r <= runs; r++)); do
-    rm -f "$dir/in.1.node" "$dir/in.1.ele"
-    if ! (cd "$dir" && /usr/bin/time -v "$exe" in.node) > "$dir/out.$r" 2> "$dir/time.$r"; then
-      status="failed (exit status, see $dir/time.$r)"
-    fi
-    elapsed=$(sed -n 's/^[[:space:]]*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$dir/time.$r")
-    kb=$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$dir/time.$r")
-    # h:mm:ss or m:ss(.xx) -> seconds
-    s=$(awk -F: '{ t = 0; for (i = 1; i <= NF; i++) t = t * 60 + $i; printf "%.2f", t }' <<< "$elapsed")
-    echo "cli_bench.sh: $name run $r: ${s} s, ${kb} kB" >&2
-    if [ -z "$best_s" ] || awk -v a="$s" -v b="$best_s" 'BEGIN { exit !(a < b) }'; then best_s=$s; fi
-    if [ "$kb" -gt "$peak_kb" ]; then peak_kb=$kb; fi
-  done
+  best[$1]="" peak[$1]=0 stat[$1]=ok
+}
+run_once() {  # run_once NAME EXE R
+  local name=$1 exe=$2 r=$3 dir=$scratch/$1 elapsed kb s
+  rm -f "$dir/in.1.node" "$dir/in.1.ele"
+  if ! (cd "$dir" && /usr/bin/time -v "$exe" in.node) > "$dir/out.$r" 2> "$dir/time.$r"; then
+    stat[$name]="failed (exit status, see $dir/time.$r)"
+  fi
+  elapsed=$(sed -n 's/^[[:space:]]*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$dir/time.$r")
+  kb=$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$dir/time.$r")
+  # h:mm:ss or m:ss(.xx) -> seconds
+  s=$(awk -F: '{ t = 0; for (i = 1; i <= NF; i++) t = t * 60 + $i; printf "%.2f", t }' <<< "$elapsed")
+  echo "cli_bench.sh: $name run $r: ${s} s, ${kb} kB" >&2
+  if [ -z "${best[$name]}" ] || awk -v a="$s" -v b="${best[$name]}" 'BEGIN { exit !(a < b) }'; then best[$name]=$s; fi
+  if [ "${kb:-0}" -gt "${peak[$name]}" ]; then peak[$name]=$kb; fi
+}
+triangles_of() {  # triangles_of NAME: the .1.ele's triangle count, or "-" (and the status says so)
+  local dir=$scratch/$1
   if [ -s "$dir/in.1.ele" ]; then
-    tris=$(awk '!/^[[:space:]]*(#|$)/ {print $1; exit}' "$dir/in.1.ele")
+    awk '!/^[[:space:]]*(#|$)/ {print $1; exit}' "$dir/in.1.ele"
   else
-    tris="-"
-    status="no .1.ele written"
+    echo "-"
   fi
 }
 
@@ -118,11 +123,17 @@ canonical_ele() {
        }' "$1" | LC_ALL=C sort
 }
 
-run_prog cgal "$cgal"
-cgal_s=$best_s cgal_kb=$peak_kb cgal_tris=$tris cgal_status=$status
+prepare cgal
+[ "$gq_ok" -eq 1 ] && prepare gqmesh
+for ((r = 1; r <= runs; r++)); do
+  run_once cgal "$cgal" "$r"
+  [ "$gq_ok" -eq 1 ] && run_once gqmesh "$gqmesh" "$r"
+done
+cgal_s=${best[cgal]} cgal_kb=${peak[cgal]} cgal_tris=$(triangles_of cgal) cgal_status=${stat[cgal]}
+[ "$cgal_tris" = "-" ] && cgal_status="no .1.ele written"
 if [ "$gq_ok" -eq 1 ]; then
-  run_prog gqmesh "$gqmesh"
-  gq_s=$best_s gq_kb=$peak_kb gq_tris=$tris gq_status=$status
+  gq_s=${best[gqmesh]} gq_kb=${peak[gqmesh]} gq_tris=$(triangles_of gqmesh) gq_status=${stat[gqmesh]}
+  [ "$gq_tris" = "-" ] && gq_status="no .1.ele written"
   same="-"
   if [ "$gq_status" = ok ] && [ "$cgal_status" = ok ]; then
     if cmp -s <(canonical_ele "$scratch/cgal/in.1.ele") <(canonical_ele "$scratch/gqmesh/in.1.ele"); then
@@ -141,7 +152,7 @@ echo
 echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
 echo "- machine: $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1), $(nproc) cores"
 echo "- input: $input ($npoints points$( [ "$input" = "$scratch/uniform.node" ] && echo ", uniform random, written by gq_bench_cdt --write-node"))"
-echo "- each program run $runs times under /usr/bin/time -v: minimum elapsed (wall clock) time, largest peak RSS; MB = 10^6 bytes"
+echo "- each program run $runs times (alternating) under /usr/bin/time -v: minimum elapsed (wall clock) time, largest peak RSS; MB = 10^6 bytes"
 echo
 echo "| program | command | elapsed s | peak RSS MB | time / CGAL | RSS / CGAL | triangles | status |"
 echo "|---|---|--:|--:|--:|--:|--:|---|"
