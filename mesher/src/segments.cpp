@@ -11,7 +11,6 @@
 // edges are flipped away (Sloan 1993: flip any crossed edge whose quadrilateral is convex until none
 // crosses), the new edge is labelled, and the edges the flips created are made Delaunay again by
 // Lawson's flips. Every test is exact.
-#include <gq/kernel/constructions.hpp>
 #include <gq/kernel/error.hpp>
 #include <gq/kernel/number_types.hpp>
 #include <gq/kernel/predicates.hpp>
@@ -20,8 +19,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <deque>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>

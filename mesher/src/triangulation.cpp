@@ -1,10 +1,14 @@
 // Storage, point location and point insertion (Chew's Build and Insert) of gq::Triangulation.
 //
-// Insertion is Bowyer-Watson with ghost triangles: the cavity of a new point p is the connected set
-// of triangles whose (generalised) circumcircle contains p, grown from the triangle containing p
-// without crossing a constrained edge; it is replaced by the fan of triangles joining p to the
-// cavity's boundary. A depth-first search that handles each triangle's edges in counterclockwise
-// order meets the boundary edges in counterclockwise order, so the fan links up in one pass.
+// A point inside a real triangle, on an edge between two, or outside the hull is inserted by
+// splitting (inside: 3 triangles; on an edge: 4; outside: the ghosts it sees become triangles) and
+// Lawson's flips (insert_by_flips), about half the in-circle tests of a cavity search. Otherwise
+// (a point on a hull edge's line, exact crossing points, pending vertices) Bowyer-Watson with ghost
+// triangles: the cavity of a new point p is the connected set of triangles whose (generalised)
+// circumcircle contains p, grown from the triangle containing p without crossing a constrained
+// edge; it is replaced by the fan of triangles joining p to the cavity's boundary. A depth-first
+// search that handles each triangle's edges in counterclockwise order meets the boundary edges in
+// counterclockwise order, so the fan links up in one pass.
 #include <gq/kernel/error.hpp>
 #include <gq/kernel/predicates.hpp>
 #include <gq/mesher/triangulation.hpp>
