@@ -24,6 +24,7 @@
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -239,6 +240,48 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   // The reader has rejected every bad coordinate and index, so nothing below needs the points' line
   // numbers: release them (8 bytes a point) before the triangulation's memory peak.
   std::vector<std::size_t>().swap(input.point_lines);
+  const std::size_t n_in = input.points.size();
+  io::WriteOptions wopt;
+  wopt.first_index = sw.zero_based ? 0 : 1;
+  wopt.generated_by = sw.command_line;
+  const std::string out = output_base(base, sw.no_iteration);
+  const bool markers = !sw.no_markers;
+
+  // A point set's .node output is its input points with their markers, which change only where a
+  // vertex without one lies on the hull (0 becomes 1). A big one is written on a second thread
+  // while the triangulation is built; afterwards only the blocks of lines whose marker changed are
+  // written again. `mesh` then holds the points from the start (the triangulation reads them).
+  io::MeshData mesh;
+  const bool node_ahead = !sw.poly && !sw.no_node && n_in >= (std::size_t{1} << 16);
+  std::optional<io::PendingNodeFile> pending_node;
+  std::exception_ptr node_error;
+  std::thread node_thread;
+  struct Joiner {
+    std::thread& t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } node_joiner{node_thread};
+  if (node_ahead) {
+    mesh.points = std::move(input.points);
+    mesh.attributes_per_point = input.attributes_per_point;
+    mesh.point_attributes = std::move(input.point_attributes);
+    mesh.has_point_markers = markers;
+    if (markers) {
+      if (input.has_point_markers)
+        mesh.point_markers = input.point_markers;
+      else
+        mesh.point_markers.assign(n_in, 0);
+    }
+    node_thread = std::thread([&] {
+      try {
+        pending_node.emplace(out + ".node", mesh, wopt);
+      } catch (...) {
+        node_error = std::current_exception();
+      }
+    });
+  }
+  const std::vector<Point2>& points = node_ahead ? mesh.points : input.points;
   say(sw.poly ? "Constructing constrained Delaunay triangulation." : "Constructing Delaunay triangulation.");
   Triangulation tr;
   // A progress bar on stderr for long work, when stderr is a terminal.
@@ -254,7 +297,7 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     };
   }
   try {
-    tr = Triangulation::build(input.points, segments, &report, budget);
+    tr = Triangulation::build(points, segments, &report, budget);
     if (bar) std::fprintf(stderr, "\r%60s\r", "");
   } catch (const InputError& e) {
     // Name the file and line: the library's errors say "<input>" and the item's index.
@@ -293,7 +336,6 @@ int run_triangulate(const std::vector<std::string_view>& args) {
 
   // Output numbering: input vertices keep their numbers (a merged duplicate keeps its line, with the
   // coordinates of the vertex it was merged into); constructed vertices follow in creation order.
-  const std::size_t n_in = input.points.size();
   std::vector<std::uint32_t> out_index(tr.vertex_count(), no_index);
   for (std::size_t i = n_in; i-- > 0;) out_index[tr.input_vertex(i)] = static_cast<std::uint32_t>(i);
   std::vector<VertexId> constructed;
@@ -302,16 +344,20 @@ int run_triangulate(const std::vector<std::string_view>& args) {
       out_index[v] = static_cast<std::uint32_t>(n_in + constructed.size());
       constructed.push_back(v);
     }
-  io::MeshData mesh;
   // The input points again, from the triangulation (the same doubles; a merged duplicate gets the
   // coordinates of the vertex it was merged into, which are equal): the input's copy is released
-  // first, so that the two never coexist with the mesh data.
-  std::vector<Point2>().swap(input.points);
-  mesh.points.reserve(n_in + constructed.size());
-  for (std::size_t i = 0; i < n_in; ++i) mesh.points.push_back(tr.point(tr.input_vertex(i)));
-  for (const VertexId v : constructed) mesh.points.push_back(tr.point(v));
-  mesh.attributes_per_point = input.attributes_per_point;
-  mesh.point_attributes = std::move(input.point_attributes);
+  // first, so that the two never coexist with the mesh data. (With the .node written ahead, a
+  // point set: the mesh has them already, and there is no constructed vertex.)
+  if (!node_ahead) {
+    std::vector<Point2>().swap(input.points);
+    mesh.points.reserve(n_in + constructed.size());
+    for (std::size_t i = 0; i < n_in; ++i) mesh.points.push_back(tr.point(tr.input_vertex(i)));
+    for (const VertexId v : constructed) mesh.points.push_back(tr.point(v));
+    mesh.attributes_per_point = input.attributes_per_point;
+    mesh.point_attributes = std::move(input.point_attributes);
+  } else if (!constructed.empty()) {
+    throw Error("internal: a point set's triangulation has constructed vertices");
+  }
   // Constructed vertices: attributes interpolated along their first segment.
   if (mesh.attributes_per_point > 0) {
     const std::size_t k = mesh.attributes_per_point;
@@ -369,16 +415,10 @@ int run_triangulate(const std::vector<std::string_view>& args) {
       triangles_error = std::current_exception();
     }
   });
-  struct Joiner {
-    std::thread& t;
-    ~Joiner() {
-      if (t.joinable()) t.join();
-    }
-  } joiner{triangles_thread};
+  Joiner joiner{triangles_thread};
 
   // Markers: an input vertex's own marker; else the marker of a segment through it; else 1 on the
   // boundary of the mesh; else 0. A segment's marker; else 1 on the boundary. (Triangle's rules.)
-  const bool markers = !sw.no_markers;
   std::vector<int> seg_marker;
   for (const auto& s : input.segments) seg_marker.push_back(s.marker);
   auto edge_marker = [&](CornerId c) {
@@ -394,11 +434,18 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     }
     return m;
   };
+  // The .node written ahead reads the markers: it is finished first (it took a fraction of the
+  // triangulation's time).
+  if (node_thread.joinable()) node_thread.join();
+  if (node_error) std::rethrow_exception(node_error);
+  std::vector<std::uint32_t> changed_markers;  // with the .node written ahead
   if (markers) {
-    mesh.has_point_markers = true;
-    mesh.point_markers.assign(mesh.points.size(), 0);
-    if (input.has_point_markers)
-      std::copy(input.point_markers.begin(), input.point_markers.end(), mesh.point_markers.begin());
+    if (!node_ahead) {
+      mesh.has_point_markers = true;
+      mesh.point_markers.assign(mesh.points.size(), 0);
+      if (input.has_point_markers)
+        std::copy(input.point_markers.begin(), input.point_markers.end(), mesh.point_markers.begin());
+    }
     // A vertex's own (nonzero) marker stays; otherwise it takes the markers of the boundary and
     // segment edges at it, a marker other than 1 winning over 1.
     std::vector<bool> own(mesh.points.size(), false);
@@ -412,11 +459,15 @@ int run_triangulate(const std::vector<std::string_view>& args) {
         for (const VertexId v : {tr.vertex(Triangulation::next(c)), tr.vertex(Triangulation::prev(c))}) {
           const std::uint32_t i = out_index[v];
           int& d = mesh.point_markers[i];
-          if (!own[i] && (d == 0 || (d == 1 && m != 1))) d = m;
+          if (!own[i] && (d == 0 || (d == 1 && m != 1))) {
+            d = m;
+            if (node_ahead) changed_markers.push_back(i);
+          }
         }
       }
     }
   }
+  if (pending_node) pending_node->update_markers(mesh, changed_markers);
   // Edges and segments.
   if (sw.edges || (sw.poly && !sw.no_poly)) {
     for (TriangleId t = 0; t < tr.triangle_slots(); ++t) {
@@ -453,14 +504,13 @@ int run_triangulate(const std::vector<std::string_view>& args) {
 
   // Write.
   const auto t_write0 = std::chrono::steady_clock::now();
-  io::WriteOptions wopt;
-  wopt.first_index = sw.zero_based ? 0 : 1;
-  wopt.generated_by = sw.command_line;
-  const std::string out = output_base(base, sw.no_iteration);
   // One file after the other: each writer formats on two threads already (and two at once would
   // hold twice the buffers). On an error the files this run wrote are removed.
   std::vector<std::pair<std::string, std::function<void(const std::string&)>>> jobs;
-  if (!sw.no_node) jobs.emplace_back(out + ".node", [&](const std::string& p) { io::write_node(p, mesh, wopt); });
+  if (pending_node)
+    jobs.emplace_back(out + ".node", [&](const std::string&) { pending_node->commit(); });
+  else if (!sw.no_node)
+    jobs.emplace_back(out + ".node", [&](const std::string& p) { io::write_node(p, mesh, wopt); });
   if (!sw.no_ele) jobs.emplace_back(out + ".ele", [&](const std::string& p) { io::write_ele(p, mesh, wopt); });
   if (sw.poly && !sw.no_poly) jobs.emplace_back(out + ".poly", [&](const std::string& p) { io::write_poly(p, mesh, wopt); });
   if (sw.edges) jobs.emplace_back(out + ".edge", [&](const std::string& p) { io::write_edge(p, mesh, wopt); });

@@ -87,15 +87,23 @@ add_executable(check_written_mesh check_written_mesh.cpp)
 target_link_libraries(check_written_mesh PRIVATE gq::io GMP::gmpxx)
 gq_target_options(check_written_mesh)
 
+# Writes a big test point set (see the source).
+add_executable(write_test_points write_test_points.cpp)
+gq_target_options(write_test_points)
+
 # Meshing from files: gq_mesh_test(<name> EXIT <status> INPUTS <file>... ARGS <arg>... [EXPECT <file>...]
 #   [ABSENT <file>...] [STDERR <regex>] [STDOUT <regex>] [FILE_MATCHES <file>=<regex>] [TWICE]
 #   [VERIFY <base>]: check_written_mesh <first input> <base> after the run)
+#   [GENERATE <file> <n>]: write_test_points <file> <n> first; <file> is then the first input)
 set(run_mesh ${CMAKE_CURRENT_SOURCE_DIR}/run_mesh.cmake)
 set(mesh_inputs ${inputs}/mesh)
 function(gq_mesh_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "TWICE" "EXIT;STDERR;STDOUT;FILE_MATCHES;VERIFY" "INPUTS;ARGS;EXPECT;ABSENT")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "TWICE" "EXIT;STDERR;STDOUT;FILE_MATCHES;VERIFY" "INPUTS;ARGS;EXPECT;ABSENT;GENERATE")
   list(GET arg_INPUTS 0 first_input)
   get_filename_component(first_input "${first_input}" NAME)
+  if(arg_GENERATE)
+    list(GET arg_GENERATE 0 first_input)
+  endif()
   list(TRANSFORM arg_INPUTS PREPEND "${mesh_inputs}/")
   string(REPLACE ";" "|" inputs_arg "${arg_INPUTS}")
   string(REPLACE ";" "|" args "${arg_ARGS}")
@@ -113,6 +121,10 @@ function(gq_mesh_test name)
   endif()
   if(arg_TWICE)
     list(APPEND defs "-DTWICE=ON")
+  endif()
+  if(arg_GENERATE)
+    string(REPLACE ";" "|" generate "${arg_GENERATE}")
+    list(APPEND defs "-DGENERATE=$<TARGET_FILE:write_test_points>|${generate}")
   endif()
   if(DEFINED arg_VERIFY)
     list(APPEND defs "-DVERIFY=$<TARGET_FILE:check_written_mesh>|@DIR@/${first_input}|@DIR@/${arg_VERIFY}")
@@ -139,6 +151,14 @@ gq_mesh_test(mesh_crossing_segments_are_split EXIT 0 INPUTS crossing.poly ARGS -
 gq_mesh_test(mesh_concurrent_segments_are_written_valid EXIT 0 INPUTS concurrent.poly ARGS -pcV --check concurrent.poly
              EXPECT concurrent.1.node concurrent.1.ele concurrent.1.poly TWICE VERIFY concurrent.1
              STDOUT "Segment crossings inserted: 1989 [(]exact")
+# A point set big enough for its .node to be written while it is triangulated (from 65,536 points),
+# and a small one written after: both read back and checked (markers, nothing lost, orientation).
+gq_mesh_test(mesh_big_point_set_is_written_valid EXIT 0 INPUTS points.node GENERATE big.node 70000
+             ARGS -Q --check big.node EXPECT big.1.node big.1.ele TWICE VERIFY big.1)
+gq_mesh_test(mesh_small_point_set_is_written_valid EXIT 0 INPUTS points.node GENERATE small.node 5000
+             ARGS -Q --check small.node EXPECT small.1.node small.1.ele VERIFY small.1)
+gq_mesh_test(mesh_point_set_marks_the_hull EXIT 0 INPUTS points.node ARGS -Q points.node
+             EXPECT points.1.node VERIFY points.1)
 gq_mesh_test(mesh_crossing_segments_are_written_valid EXIT 0 INPUTS crossing.poly ARGS -pcQ crossing.poly
              EXPECT crossing.1.node VERIFY crossing.1)
 gq_mesh_test(mesh_poly_with_zero_vertices_reads_the_node_file EXIT 0 INPUTS zero_vertices.poly zero_vertices.node

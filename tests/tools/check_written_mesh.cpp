@@ -4,6 +4,10 @@
 // used twice; every input vertex written at its input coordinates under its input number; every
 // input segment a path of written constrained edges (.poly) from one endpoint to the other whose
 // vertices lie within 4 ulps of the segment. Exit 0 when all hold, 1 with the problems on stderr.
+// check_written_mesh INPUT.node OUTPUT_BASE: what `gqmesh INPUT.node` wrote (.node, .ele): the
+// same checks but the segments', and also every vertex in a triangle or written at the coordinates
+// of one that is (nothing lost), and Triangle's markers: a vertex's own nonzero marker, else 1 on
+// the boundary of the written triangles, else 0.
 #include <gq/io/triangle_format.hpp>
 
 #include <gmpxx.h>
@@ -41,16 +45,18 @@ double ulps_from_line(const gq::Point2& p, const gq::Point2& a, const gq::Point2
 
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: check_written_mesh INPUT.poly OUTPUT_BASE\n");
+    std::fprintf(stderr, "usage: check_written_mesh INPUT.poly|INPUT.node OUTPUT_BASE\n");
     return 2;
   }
   const std::string base = argv[2];
   std::vector<std::string> problems;
   try {
-    const gq::io::PlanarInput in = gq::io::read_poly(argv[1]);
+    const std::string input = argv[1];
+    const bool points_only = input.size() > 5 && input.substr(input.size() - 5) == ".node";
+    const gq::io::PlanarInput in = points_only ? gq::io::read_node(input) : gq::io::read_poly(input);
     const gq::io::PlanarInput out = gq::io::read_node(base + ".node");
     const gq::io::ElementList ele = gq::io::read_ele(base + ".ele", out.points.size(), out.first_index);
-    const gq::io::PlanarInput segs = gq::io::read_poly(base + ".poly");
+    const gq::io::PlanarInput segs = points_only ? gq::io::PlanarInput{} : gq::io::read_poly(base + ".poly");
     const auto& P = out.points;
     for (std::size_t i = 0; i < in.points.size(); ++i)
       if (i >= P.size() || !(P[i] == in.points[i])) problems.push_back("input vertex " + std::to_string(i) + " not written at its coordinates");
@@ -62,6 +68,32 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < 3; ++k)
         if (!directed.insert({tr[k], tr[(k + 1) % 3]}).second)
           problems.push_back("directed edge " + std::to_string(tr[k]) + "->" + std::to_string(tr[(k + 1) % 3]) + " used twice");
+    }
+    if (points_only) {
+      // Nothing lost: a vertex in no triangle is a duplicate of one in a triangle.
+      std::vector<bool> used(P.size(), false), boundary(P.size(), false);
+      for (const auto& tr : ele.triangles)
+        for (std::size_t k = 0; k < 3; ++k) {
+          used[tr[k]] = true;
+          if (directed.count({tr[(k + 1) % 3], tr[k]}) == 0) boundary[tr[k]] = boundary[tr[(k + 1) % 3]] = true;
+        }
+      std::set<std::pair<double, double>> in_triangles;
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (used[i]) in_triangles.insert({P[i].x, P[i].y});
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (!used[i] && !ele.triangles.empty() && in_triangles.count({P[i].x, P[i].y}) == 0)
+          problems.push_back("vertex " + std::to_string(i) + " is in no triangle and no duplicate of one that is");
+      if (out.has_point_markers) {
+        std::size_t wrong = 0;
+        for (std::size_t i = 0; i < P.size() && i < in.points.size(); ++i) {
+          const int own = in.has_point_markers ? in.point_markers[i] : 0;
+          const int expected = own != 0 ? own : (boundary[i] ? 1 : 0);
+          if (out.point_markers[i] != expected && wrong++ < 5)
+            problems.push_back("vertex " + std::to_string(i) + " has marker " + std::to_string(out.point_markers[i]) +
+                               ", expected " + std::to_string(expected));
+        }
+        if (wrong > 5) problems.push_back(std::to_string(wrong) + " vertices with a wrong marker in all");
+      }
     }
     // Constrained edges must be triangle edges.
     std::map<std::uint32_t, std::vector<std::uint32_t>> adj;

@@ -3,18 +3,27 @@
 #   cmake -DEXE=<gqmesh> -DWORK=<scratch dir> -DINPUTS=<file|file...> -DARGS=<a|b|...> -DEXPECT_EXIT=<n>
 #         [-DEXPECT_FILES=<f|...>] [-DNO_FILES=<f|...>] [-DSTDERR_MATCHES=<regex>]
 #         [-DSTDOUT_MATCHES=<regex>] [-DFILE_MATCHES=<file>=<regex>] [-DTWICE=ON]
-#         [-DVERIFY=<program|arg|...>] -P run_mesh.cmake
+#         [-DVERIFY=<program|arg|...>] [-DGENERATE=<program|arg|...>] -P run_mesh.cmake
 # ARGS may use @DIR@ for the scratch directory. The inputs are copied into a fresh WORK first, so a
 # run sees no files from an earlier one. EXPECT_FILES must exist afterwards, NO_FILES must not
 # (a failed run leaves no output behind). TWICE runs the command a second time and requires every
 # EXPECT_FILES to be byte-identical (deterministic output). VERIFY runs a checker on the written
-# files afterwards (in WORK; @DIR@ allowed) and requires exit status 0.
+# files afterwards (in WORK; @DIR@ allowed) and requires exit status 0. GENERATE runs a program in
+# WORK (@DIR@ allowed) before the command, to write an input too big to keep in the repository.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 string(REPLACE "|" ";" inputs "${INPUTS}")
 foreach(f IN LISTS inputs)
   file(COPY "${f}" DESTINATION "${WORK}")
 endforeach()
+if(DEFINED GENERATE)
+  string(REPLACE "@DIR@" "${WORK}" generate "${GENERATE}")
+  string(REPLACE "|" ";" generate "${generate}")
+  execute_process(COMMAND ${generate} WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE gstatus ERROR_VARIABLE gerr TIMEOUT 120)
+  if(NOT gstatus STREQUAL "0")
+    message(FATAL_ERROR "generating the input failed (${gstatus}): ${gerr}")
+  endif()
+endif()
 string(REPLACE "@DIR@" "${WORK}" args "${ARGS}")
 string(REPLACE "|" ";" args "${args}")
 

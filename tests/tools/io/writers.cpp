@@ -591,6 +591,72 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(atomic_writes)
 
+// PendingNodeFile: written first with the old markers, then brought up to date; the result must be
+// the text write_node gives for the final mesh, whether the changed markers keep their width (one
+// block rewritten in place) or not (the whole file again), and nothing is left when it is dropped.
+BOOST_AUTO_TEST_CASE(pending_node_file_ends_as_write_node_would_write_it) {
+  const ScratchDir dir;
+  MeshData m = awkward_mesh(20000);  // 20 blocks of lines
+  for (std::size_t i = 0; i < m.points.size(); ++i) m.point_markers[i] = i % 3 == 0 ? 0 : m.point_markers[i];
+  WriteOptions o;
+  o.first_index = 1;
+  o.generated_by = "pending test";
+  struct Case {
+    const char* name;
+    std::vector<std::uint32_t> changed;
+    int value;
+  };
+  const std::vector<Case> cases = {{"no change", {}, 0},
+                                   {"0 becomes 1 in a few blocks (in place)", {3, 4998, 1500, 3, 2049, 19998}, 1},
+                                   {"0 becomes 1 everywhere", {}, 1},
+                                   {"0 becomes 123 (wider)", {6, 2100}, 123}};
+  for (const Case& c : cases) {
+    BOOST_TEST_CONTEXT(c.name) {
+      MeshData final_mesh = m;
+      std::vector<std::uint32_t> changed = c.changed;
+      if (std::string(c.name) == "0 becomes 1 everywhere")
+        for (std::uint32_t i = 0; i < m.points.size(); i += 3) changed.push_back(i);
+      const std::string path = dir.file("p.1.node");
+      std::filesystem::remove(path);
+      {
+        PendingNodeFile pending(path, m, o);
+        BOOST_TEST(!std::filesystem::exists(path));  // not before commit()
+        for (const std::uint32_t i : changed) {
+          BOOST_REQUIRE(m.point_markers[i] == 0);
+          final_mesh.point_markers[i] = c.value;
+        }
+        pending.update_markers(final_mesh, changed);
+        pending.commit();
+      }
+      BOOST_TEST(slurp(path) == format_node(final_mesh, o));
+      BOOST_TEST(dir.entries() == std::vector<std::string>{"p.1.node"}, boost::test_tools::per_element());
+    }
+  }
+  // Markers dropped altogether: the whole file again.
+  {
+    const std::string path = dir.file("q.1.node");
+    PendingNodeFile pending(path, m, o);
+    MeshData no_markers = m;
+    no_markers.has_point_markers = false;
+    pending.update_markers(no_markers, {});
+    pending.commit();
+    BOOST_TEST(slurp(path) == format_node(no_markers, o));
+  }
+  // Other points: refused. Dropped before commit(): no file, no temporary.
+  {
+    PendingNodeFile pending(dir.file("r.1.node"), m, o);
+    MeshData fewer = m;
+    fewer.points.pop_back();
+    fewer.point_attributes.resize(fewer.points.size() * 2);
+    fewer.point_markers.pop_back();
+    BOOST_CHECK_THROW(pending.update_markers(fewer, {}), gq::Error);
+    const std::vector<std::uint32_t> out_of_range = {20000};
+    BOOST_CHECK_THROW(pending.update_markers(m, out_of_range), gq::Error);
+  }
+  BOOST_TEST(!std::filesystem::exists(dir.file("r.1.node")));
+  BOOST_TEST(dir.entries().size() == 2u);
+}
+
 BOOST_AUTO_TEST_CASE(success_leaves_exactly_the_target) {
   const ScratchDir dir;
   write_node(dir.file("a.node"), square());

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -21,6 +22,9 @@ class AtomicFile {
   /// Appends n bytes. Throws gq::Error naming the target (disk full, ...); the destructor then removes
   /// the temporary.
   void write(const char* data, std::size_t n);
+  /// Overwrites n bytes at byte `offset` of what was written (offset + n at most the bytes written
+  /// so far); later write() calls append again. Throws gq::Error as write() does.
+  void write_at(std::uint64_t offset, const char* data, std::size_t n);
   /// Closes the temporary and renames it over the target. Throws gq::Error (temporary removed).
   void commit();
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <system_error>
 
@@ -114,6 +115,15 @@ void AtomicFile::write(const char* data, std::size_t n) {
   if (n == 0) return;
   errno = 0;
   if (std::fwrite(data, 1, n, file_) != n) fail(errno);
+}
+
+void AtomicFile::write_at(std::uint64_t offset, const char* data, std::size_t n) {
+  if (n == 0) return;
+  errno = 0;
+  if (offset > static_cast<std::uint64_t>(std::numeric_limits<long>::max())) fail(EFBIG);
+  if (std::fseek(file_, static_cast<long>(offset), SEEK_SET) != 0) fail(errno);
+  if (std::fwrite(data, 1, n, file_) != n) fail(errno);
+  if (std::fseek(file_, 0, SEEK_END) != 0) fail(errno);
 }
 
 void AtomicFile::commit() {

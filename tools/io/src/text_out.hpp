@@ -48,6 +48,9 @@ class TextBuffer {
     commit(p + s.size());
   }
 
+  /// The number of bytes put so far (streamed and still buffered).
+  std::uint64_t position() const noexcept { return streamed_ + size_; }
+
   /// Collecting: the text; the buffer is left empty.
   std::string take() {
     text_.resize(size_);
@@ -58,6 +61,7 @@ class TextBuffer {
   /// Streaming: writes what is left to the sink.
   void finish() {
     sink_->write(text_.data(), size_);
+    streamed_ += size_;
     size_ = 0;
   }
 
@@ -67,6 +71,7 @@ class TextBuffer {
   void make_room(std::size_t n) {
     if (sink_ != nullptr) {
       sink_->write(text_.data(), size_);
+      streamed_ += size_;
       size_ = 0;
       if (text_.size() < n) text_.resize(n);
     } else {
@@ -76,6 +81,7 @@ class TextBuffer {
 
   std::string text_;
   std::size_t size_ = 0;
+  std::uint64_t streamed_ = 0;
   AtomicFile* sink_ = nullptr;
 };
 

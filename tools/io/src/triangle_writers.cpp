@@ -4,8 +4,10 @@
 
 #include <gq/kernel/error.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,19 +51,31 @@ void put_header(TextBuffer& out, std::initializer_list<std::uint64_t> fields) {
   out.commit(put_char(p, '\n'));
 }
 
-// The vertex section of a .node file (or of a .poly that lists its vertices).
-void put_vertices(TextBuffer& out, const MeshData& mesh, std::uint64_t first) {
-  const std::size_t na = mesh.attributes_per_point;
-  put_header(out, {mesh.points.size(), 2, na, mesh.has_point_markers ? 1u : 0u});
-  const std::size_t line_max = 2 * max_int_chars + (2 + na) * max_real_chars + 1;
-  detail::put_lines(out, mesh.points.size(), line_max, [&mesh, first, na](char* p, std::size_t i) noexcept {
+// One vertex line of a .node file (or of a .poly that lists its vertices).
+struct VertexLine {
+  const MeshData& mesh;
+  std::uint64_t first;
+  std::size_t na = mesh.attributes_per_point;
+  std::size_t line_max() const { return 2 * max_int_chars + (2 + na) * max_real_chars + 1; }
+  char* operator()(char* p, std::size_t i) const noexcept {
     p = put_uint(p, i + first);
     p = put_real(put_char(p, ' '), mesh.points[i].x);
     p = put_real(put_char(p, ' '), mesh.points[i].y);
     for (std::size_t a = 0; a < na; ++a) p = put_real(put_char(p, ' '), mesh.point_attributes[i * na + a]);
     if (mesh.has_point_markers) p = put_int(put_char(p, ' '), mesh.point_markers[i]);
     return put_char(p, '\n');
-  });
+  }
+};
+
+void put_vertex_header(TextBuffer& out, const MeshData& mesh) {
+  put_header(out, {mesh.points.size(), 2, mesh.attributes_per_point, mesh.has_point_markers ? 1u : 0u});
+}
+
+// The vertex section of a .node file (or of a .poly that lists its vertices).
+void put_vertices(TextBuffer& out, const MeshData& mesh, std::uint64_t first) {
+  put_vertex_header(out, mesh);
+  const VertexLine line{mesh, first};
+  detail::put_lines(out, mesh.points.size(), line.line_max(), line);
 }
 
 void put_edges(TextBuffer& out, const std::vector<IndexedEdge>& edges, bool markers, std::uint64_t first) {
@@ -200,6 +214,109 @@ void write_file(const std::string& path, const MeshData& mesh, const WriteOption
 }
 
 }  // namespace
+
+// PendingNodeFile: the lines are formatted by one thread (the caller's other threads are busy), and
+// the file offset of every block of lines is kept, so that a changed marker rewrites one block.
+struct PendingNodeFile::State {
+  static constexpr std::size_t block = 1024;  // lines
+  std::string path;
+  WriteOptions options;
+  std::uint64_t first = 0;
+  std::size_t count = 0, attributes = 0;
+  bool markers = false;
+  std::unique_ptr<detail::AtomicFile> file;
+  std::vector<std::uint64_t> block_start;  // the offset of each block's first line, and the end
+
+  // The whole file; `parallel`: formatted on two threads, keeping no block offsets (a later
+  // update then writes everything again).
+  void write_all(const MeshData& mesh, bool parallel = false) {
+    file = std::make_unique<detail::AtomicFile>(path);
+    TextBuffer out(*file);
+    block_start.clear();
+    if (parallel) {
+      put_vertices(out, mesh, first);
+    } else {
+      put_vertex_header(out, mesh);
+      const VertexLine line{mesh, first};
+      const std::size_t line_max = line.line_max();
+      for (std::size_t i = 0; i < count; ++i) {
+        if (i % block == 0) block_start.push_back(out.position());
+        char* p = out.room(line_max);
+        out.commit(line(p, i));
+      }
+      block_start.push_back(out.position());
+    }
+    put_generated_by(out, options);
+    out.finish();
+  }
+};
+
+PendingNodeFile::PendingNodeFile(const std::string& path, const MeshData& mesh, const WriteOptions& options)
+    : state_(std::make_unique<State>()) {
+  State& st = *state_;
+  st.path = path;
+  st.options = options;
+  st.first = first_of(options, ".node writer");
+  detail::check_mesh(mesh, {}, ".node writer");
+  st.count = mesh.points.size();
+  st.attributes = mesh.attributes_per_point;
+  st.markers = mesh.has_point_markers;
+  st.write_all(mesh);
+}
+
+PendingNodeFile::~PendingNodeFile() = default;
+PendingNodeFile::PendingNodeFile(PendingNodeFile&&) noexcept = default;
+PendingNodeFile& PendingNodeFile::operator=(PendingNodeFile&&) noexcept = default;
+
+void PendingNodeFile::update_markers(const MeshData& mesh, std::span<const std::uint32_t> changed) {
+  if (!state_ || !state_->file) throw Error("PendingNodeFile::update_markers: the file is committed already");
+  State& st = *state_;
+  detail::check_mesh(mesh, {}, ".node writer");
+  if (mesh.points.size() != st.count || mesh.attributes_per_point != st.attributes)
+    throw Error("PendingNodeFile::update_markers: the mesh has other points than the file written");
+  if (changed.empty() && mesh.has_point_markers == st.markers) return;
+  if (mesh.has_point_markers != st.markers || st.block_start.empty()) {
+    st.markers = mesh.has_point_markers;
+    st.write_all(mesh, true);
+    return;
+  }
+  const std::size_t block_count = st.block_start.size() - 1;
+  std::vector<bool> touched(block_count, false);
+  std::size_t touched_count = 0;
+  for (const std::uint32_t i : changed) {
+    if (i >= st.count) throw Error("PendingNodeFile::update_markers: changed line " + std::to_string(i) + " is out of range");
+    if (!touched[i / State::block]) {
+      touched[i / State::block] = true;
+      ++touched_count;
+    }
+  }
+  // Most of the file changed (a point set in convex position: every vertex on the hull): all of it
+  // again, on two threads.
+  if (touched_count > block_count / 4) {
+    st.write_all(mesh, true);
+    return;
+  }
+  const VertexLine line{mesh, st.first};
+  std::string text(State::block * line.line_max(), '\0');
+  for (std::size_t b = 0; b < block_count; ++b) {
+    if (!touched[b]) continue;
+    char* p = text.data();
+    const std::size_t lo = b * State::block, hi = std::min(lo + State::block, st.count);
+    for (std::size_t i = lo; i < hi; ++i) p = line(p, i);
+    const auto size = static_cast<std::size_t>(p - text.data());
+    if (size != st.block_start[b + 1] - st.block_start[b]) {  // a marker of another width: everything again
+      st.write_all(mesh, true);
+      return;
+    }
+    st.file->write_at(st.block_start[b], text.data(), size);
+  }
+}
+
+void PendingNodeFile::commit() {
+  if (!state_ || !state_->file) throw Error("PendingNodeFile::commit: the file is committed already");
+  state_->file->commit();
+  state_->file.reset();
+}
 
 std::string format_node(const MeshData& mesh, const WriteOptions& options) {
   return format_file<NodeFile>(mesh, options);

@@ -14,6 +14,9 @@
 
 #include <gq/io/mesh_data.hpp>
 
+#include <cstdint>
+#include <memory>
+#include <span>
 #include <string>
 
 namespace gq::io {
@@ -54,6 +57,34 @@ void write_ele(const std::string& path, const MeshData& mesh, const WriteOptions
 void write_poly(const std::string& path, const MeshData& mesh, const WriteOptions& options = {});
 void write_edge(const std::string& path, const MeshData& mesh, const WriteOptions& options = {});
 void write_neigh(const std::string& path, const MeshData& mesh, const WriteOptions& options = {});
+
+/// A .node file written in two steps, for a caller that has the points well before their markers
+/// (gqmesh writes the .node of a point set while it triangulates, the markers of the hull's
+/// vertices coming last). The constructor writes the text of write_node(path, mesh, options) into
+/// a temporary file beside `path` (on the calling thread, with no helper thread); update_markers()
+/// brings the file up to date with new markers; commit() renames it over `path`. Destroyed before
+/// commit() (or after an exception), it removes the temporary and `path` is as it was.
+class PendingNodeFile {
+ public:
+  /// Throws gq::Error as write_node does (nothing is left behind).
+  PendingNodeFile(const std::string& path, const MeshData& mesh, const WriteOptions& options = {});
+  ~PendingNodeFile();
+  PendingNodeFile(PendingNodeFile&&) noexcept;
+  PendingNodeFile& operator=(PendingNodeFile&&) noexcept;
+
+  /// Pre: `mesh` has the points and attributes written (else gq::Error), and its markers differ
+  /// from those written at most at the indices in `changed` (in any order, repeats allowed).
+  /// Post: the file holds the text of write_node(path, mesh, options). Rewrites in place only the
+  /// blocks of lines that hold a changed marker when the new text of each is as long as the old
+  /// (a marker that keeps its width, such as 0 becoming 1), else the whole file.
+  void update_markers(const MeshData& mesh, std::span<const std::uint32_t> changed);
+  /// Renames the file over `path` (gq::Error naming it on failure). Post: nothing more may be done.
+  void commit();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 /// Options of the SVG writer.
 struct SvgOptions {
