@@ -7,7 +7,8 @@ add_library(gq_mesher
   src/rounding.cpp
   src/travel.cpp
   src/validate.cpp
-  src/domain.cpp)
+  src/domain.cpp
+  src/refine.cpp)
 add_library(gq::mesher ALIAS gq_mesher)
 set_target_properties(gq_mesher PROPERTIES EXPORT_NAME mesher OUTPUT_NAME gq_mesher POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gq_mesher PUBLIC

@@ -13,6 +13,7 @@
 #include <gq/io/writers.hpp>
 #include <gq/kernel/error.hpp>
 #include <gq/mesher/domain.hpp>
+#include <gq/mesher/refine.hpp>
 #include <gq/mesher/triangulation.hpp>
 #include <gq/mesher/validate.hpp>
 
@@ -54,12 +55,22 @@ struct Switches {
   bool no_ele = false;       // -E
   bool check = false;        // --check
   bool stats = false;        // --stats
+  bool quality = false;      // -q[angle]: refine (Chew's Algorithm A)
+  double min_angle = 30.0;   // -q alone: 30 degrees
+  bool area = false;         // -a[area]
+  double max_area = 0.0;     // -a with a number
+  bool regional_areas = false;  // -a without a number: the .poly's regional limits
+  bool steiner_limit = false;   // -S<n>
+  std::size_t max_steiner = 0;
+  bool no_boundary_steiner = false;  // -Y
+  bool off_centers = false;  // --offcenters
+  double min_edge = 0.0;     // --min-edge X
   std::string svg, vtk, msh, obj;
   std::string input;
   std::string command_line;
 };
 
-constexpr const char* supported_letters = "pczQVIenABPNE";
+constexpr const char* supported_letters = "pczQVIenABPNEqaSY";
 
 bool usage_error(const std::string& message) {
   std::cerr << "gqmesh: " << message << " (see gqmesh --help)\n";
@@ -91,6 +102,15 @@ bool parse(const std::vector<std::string_view>& args, Switches& sw) {
         if (!value(sw.obj)) return false;
       } else if (name == "check") {
         sw.check = true;
+      } else if (name == "offcenters") {
+        sw.off_centers = true;
+      } else if (name == "min-edge") {
+        std::string v;
+        if (!value(v)) return false;
+        char* end = nullptr;
+        sw.min_edge = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end != '\0' || !(sw.min_edge > 0) || !std::isfinite(sw.min_edge))
+          return usage_error("--min-edge needs a positive length, not '" + v + "'");
       } else if (name == "stats") {
         sw.stats = true;
       } else {
@@ -99,8 +119,60 @@ bool parse(const std::vector<std::string_view>& args, Switches& sw) {
       continue;
     }
     if (a.size() > 1 && a[0] == '-') {
-      for (const char ch : a.substr(1)) {
+      const std::string_view letters = a.substr(1);
+      // The number that follows a switch letter (-q30, -a0.01, -S100), as Triangle reads it:
+      // digits, '.', and an exponent; empty when none follows.
+      std::size_t at = 0;
+      auto number = [&]() {
+        const std::size_t begin = at + 1;
+        std::size_t end = begin;
+        while (end < letters.size() &&
+               ((letters[end] >= '0' && letters[end] <= '9') || letters[end] == '.' ||
+                ((letters[end] == 'e' || letters[end] == 'E') && end > begin && end + 1 < letters.size() &&
+                 ((letters[end + 1] >= '0' && letters[end + 1] <= '9') || letters[end + 1] == '-' || letters[end + 1] == '+')) ||
+                ((letters[end] == '-' || letters[end] == '+') && end > begin && (letters[end - 1] == 'e' || letters[end - 1] == 'E'))))
+          ++end;
+        at = end - 1;
+        return std::string(letters.substr(begin, end - begin));
+      };
+      for (; at < letters.size(); ++at) {
+        const char ch = letters[at];
         switch (ch) {
+          case 'q': {
+            sw.quality = true;
+            const std::string v = number();
+            if (!v.empty()) {
+              char* end = nullptr;
+              sw.min_angle = std::strtod(v.c_str(), &end);
+              if (*end != '\0' || !(sw.min_angle >= 1 && sw.min_angle <= 34))
+                return usage_error("-q takes an angle from 1 to 34 degrees, not '" + v + "'");
+            }
+            break;
+          }
+          case 'a': {
+            sw.area = true;
+            const std::string v = number();
+            if (v.empty()) {
+              sw.regional_areas = true;
+            } else {
+              char* end = nullptr;
+              sw.max_area = std::strtod(v.c_str(), &end);
+              if (*end != '\0' || !(sw.max_area > 0) || !std::isfinite(sw.max_area))
+                return usage_error("-a takes a positive area, not '" + v + "'");
+            }
+            break;
+          }
+          case 'S': {
+            const std::string v = number();
+            char* end = nullptr;
+            const double n = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end != '\0' || !(n >= 0) || n != std::floor(n) || n > 4e9)
+              return usage_error("-S takes a number of Steiner points, not '" + v + "'");
+            sw.steiner_limit = true;
+            sw.max_steiner = static_cast<std::size_t>(n);
+            break;
+          }
+          case 'Y': sw.no_boundary_steiner = true; break;
           case 'p': sw.poly = true; break;
           case 'c': sw.convex_hull = true; break;
           case 'z': sw.zero_based = true; break;
@@ -114,17 +186,14 @@ bool parse(const std::vector<std::string_view>& args, Switches& sw) {
           case 'P': sw.no_poly = true; break;
           case 'N': sw.no_node = true; break;
           case 'E': sw.no_ele = true; break;
-          case 'q': case 'a': case 'u': case 'r': case 'Y': case 'S': case 'D': case 'o': case 'v':
+          case 'u': case 'r': case 'D': case 'o': case 'v':
           case 'g': case 'i': case 'F': case 'l': case 's': case 'C': case 'j': case 'X': case 'O': case 'L':
           case 'w': case 'W': case 'T':
-            return usage_error(std::string("switch -") + ch +
-                               " is Triangle's but not supported yet (quality meshing arrives with Algorithm A); "
-                               "supported: -" + supported_letters);
+            return usage_error(std::string("switch -") + ch + " is Triangle's but not supported yet; supported: -" +
+                               supported_letters);
           default:
-            if ((ch >= '0' && ch <= '9') || ch == '.') {
-              return usage_error(std::string("a number in '") + std::string(a) +
-                                 "' belongs to a switch (-q, -a) that is not supported yet");
-            }
+            if ((ch >= '0' && ch <= '9') || ch == '.')
+              return usage_error(std::string("a number in '") + std::string(a) + "' follows no switch that takes one (-q, -a, -S)");
             return usage_error(std::string("unknown switch -") + ch);
         }
       }
@@ -170,6 +239,98 @@ class OutputFiles {
   bool committed_ = false;
 };
 
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+std::string unrefined_summary(const RefineReport& r) {
+  std::size_t n[4] = {};
+  for (const auto& u : r.unrefined) ++n[static_cast<int>(u.reason)];
+  static const char* names[4] = {"Steiner point budget", "edge length floor", "no Steiner points on segments",
+                                 "point not representable"};
+  std::string out;
+  for (int i = 0; i < 4; ++i) {
+    if (n[i] == 0) continue;
+    if (!out.empty()) out += ", ";
+    out += std::to_string(n[i]) + " by the " + names[i];
+  }
+  return out;
+}
+
+// Triangle's quality statistics (-V) over the written mesh, with the refinement's counts.
+void print_refinement(std::ostream& os, const RefineReport& r, const io::MeshData& mesh) {
+  os << "\n  Refinement (Chew's Algorithm A):\n"
+     << "    Circumcenters inserted: " << r.inserted << "\n"
+     << "    Vertices added on segments: " << r.split_vertices << "\n"
+     << "    Circumcenters deleted near new segment vertices: " << r.deleted << "\n";
+  if (r.hull_segments > 0) os << "    Convex hull edges made segments: " << r.hull_segments << "\n";
+  os << "    h (the paper's bound from the input): " << r.h << ", edge length floor: " << r.min_edge << "\n"
+     << "    Input corners under 60 degrees (protected): " << r.corners.size() << "\n"
+     << "    Exempt triangles (below the bound inside such corners): " << r.exempt.size() << "\n"
+     << "    Unrefined triangles: " << r.unrefined.size();
+  if (!r.unrefined.empty()) os << " (" << unrefined_summary(r) << ")";
+  os << "\n    Smallest angle outside protected corners: " << r.smallest_angle << " degrees\n";
+  // Triangle's table: areas, edges, aspect ratios (longest edge / shortest altitude) and angles.
+  double min_area = INFINITY, max_area = 0, min_edge = INFINITY, max_edge = 0, worst_aspect = 0;
+  double min_angle = 180, max_angle = 0;
+  static const double aspect_bins[] = {1.5, 2, 2.5, 3, 4, 6, 10, 15, 25, 50, 100, 300, 1000, 10000, 100000};
+  std::size_t aspect[16] = {}, angles[18] = {};
+  for (const auto& t : mesh.triangles) {
+    const Point2 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
+    const double area = 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    const double l[3] = {std::hypot(b.x - c.x, b.y - c.y), std::hypot(c.x - a.x, c.y - a.y), std::hypot(a.x - b.x, a.y - b.y)};
+    const double lmax = std::max({l[0], l[1], l[2]});
+    min_area = std::min(min_area, area);
+    max_area = std::max(max_area, area);
+    min_edge = std::min({min_edge, l[0], l[1], l[2]});
+    max_edge = std::max(max_edge, lmax);
+    const double ratio = area > 0 ? lmax * lmax / (2 * area) : INFINITY;
+    worst_aspect = std::max(worst_aspect, ratio);
+    std::size_t bin = 0;
+    while (bin < 15 && ratio >= aspect_bins[bin]) ++bin;
+    ++aspect[bin];
+    for (int i = 0; i < 3; ++i) {
+      const double opp = l[i], s1 = l[(i + 1) % 3], s2 = l[(i + 2) % 3];
+      double cosv = (s1 * s1 + s2 * s2 - opp * opp) / (2 * s1 * s2);
+      cosv = std::clamp(cosv, -1.0, 1.0);
+      const double deg = std::acos(cosv) * 180.0 / 3.14159265358979323846;
+      min_angle = std::min(min_angle, deg);
+      max_angle = std::max(max_angle, deg);
+      ++angles[std::min<std::size_t>(17, static_cast<std::size_t>(deg / 10))];
+    }
+  }
+  if (mesh.triangles.empty()) return;
+  char line[160];
+  os << "\n  Mesh quality statistics:\n\n";
+  std::snprintf(line, sizeof line, "  Smallest area: %16.5g   |  Largest area: %16.5g\n", min_area, max_area);
+  os << line;
+  std::snprintf(line, sizeof line, "  Shortest edge: %16.5g   |  Longest edge: %16.5g\n", min_edge, max_edge);
+  os << line;
+  std::snprintf(line, sizeof line, "  Largest aspect ratio: %9.5g   |  Smallest angle: %12.5g\n", worst_aspect, min_angle);
+  os << line;
+  std::snprintf(line, sizeof line, "                                   |  Largest angle: %13.5g\n\n", max_angle);
+  os << line << "  Aspect ratio histogram:\n";
+  for (int i = 0; i < 8; ++i) {
+    const double lo1 = i == 0 ? 1 : aspect_bins[i - 1], hi1 = aspect_bins[i];
+    const double lo2 = aspect_bins[i + 7];
+    if (i < 7) {
+      std::snprintf(line, sizeof line, "  %6g - %-6g: %10zu    |  %6g - %-6g: %10zu\n", lo1, hi1, aspect[i], lo2,
+                    aspect_bins[i + 8], aspect[i + 8]);
+    } else {
+      std::snprintf(line, sizeof line, "  %6g - %-6g: %10zu    |  %6g -       : %10zu\n", lo1, hi1, aspect[i], lo2, aspect[15]);
+    }
+    os << line;
+  }
+  os << "  (Aspect ratio is longest edge divided by shortest altitude)\n\n  Angle histogram:\n";
+  for (int i = 0; i < 9; ++i) {
+    std::snprintf(line, sizeof line, "  %3d - %3d degrees: %10zu    |  %3d - %3d degrees: %10zu\n", 10 * i, 10 * i + 10,
+                  angles[i], 10 * i + 90, 10 * i + 100, angles[i + 9]);
+    os << line;
+  }
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -186,13 +347,18 @@ bool is_triangulate_command(const std::vector<std::string_view>& args) {
 }
 
 std::string triangulate_help() {
-  return "  gqmesh [-pczQVIenABPNE] [--svg F] [--vtk F] [--msh F] [--obj F] [--check] [--stats] FILE\n"
+  return "  gqmesh [-pczQVIenABPNEqaSY] [--svg F] [--vtk F] [--msh F] [--obj F] [--check] [--stats] FILE\n"
          "      triangulate FILE.node (points) or, with -p or a .poly name, FILE.poly (a planar\n"
          "      straight-line graph: the constrained Delaunay triangulation), as Triangle does,\n"
          "      writing FILE.1.node and FILE.1.ele (and FILE.1.poly with -p, .edge with -e, .neigh\n"
          "      with -n). Exact throughout: duplicate vertices are merged, vertices on segments split\n"
          "      them, crossing segments are split at their crossing point.\n"
          "    -p  read a .poly file      -c  keep the convex hull (else remove what no segment encloses)\n"
+         "    -q[deg]  quality mesh (Chew's Algorithm A): no angle below deg (default 30; 1 to 34) but where\n"
+         "             the input has a corner under 60 degrees    -a[area]  maximum triangle area (without a\n"
+         "             number: the .poly's regional limits)    -S<n>  at most n Steiner points\n"
+         "    -Y  no Steiner points on segments    --offcenters  Ungor's off-centers (fewer triangles)\n"
+         "    --min-edge X  create no edge shorter than X\n"
          "    -z  number from zero        -Q  quiet        -V  statistics       -I  no iteration number\n"
          "    -e  write .edge             -n  write .neigh -A  regional attributes per triangle\n"
          "    -B  no boundary markers     -P  no .poly     -N  no .node         -E  no .ele\n"
@@ -252,7 +418,8 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   // while the triangulation is built; afterwards only the blocks of lines whose marker changed are
   // written again. `mesh` then holds the points from the start (the triangulation reads them).
   io::MeshData mesh;
-  const bool node_ahead = !sw.poly && !sw.no_node && n_in >= (std::size_t{1} << 16);
+  const bool refining = sw.quality || sw.area;
+  const bool node_ahead = !sw.poly && !refining && !sw.no_node && n_in >= (std::size_t{1} << 16);
   std::optional<io::PendingNodeFile> pending_node;
   std::exception_ptr node_error;
   std::thread node_thread;
@@ -287,7 +454,7 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   // A progress bar on stderr for long work, when stderr is a terminal.
   Budget budget;
   budget.threads = 2;  // the spatial sort of a big input on two threads
-  const bool bar = !sw.quiet && isatty(2) != 0 && input.points.size() + 8 * input.segments.size() > 200000;
+  const bool bar = !sw.quiet && isatty(2) != 0 && n_in + 8 * input.segments.size() > 200000;
   if (bar) {
     budget.progress = [](double f) {
       const int width = 40, done = static_cast<int>(f * width + 0.5);
@@ -332,7 +499,38 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     dopt.holes = input.holes;
     for (const auto& r : input.regions) dopt.regions.push_back({r.point, r.attribute, r.max_area});
   }
-  const Domain domain = classify_domain(tr, dopt);
+  Domain domain = classify_domain(tr, dopt);
+
+  // Quality: Chew's Algorithm A on the kept triangles.
+  RefineReport refined;
+  double t_refine = 0.0;
+  if (refining) {
+    const auto t_refine0 = std::chrono::steady_clock::now();
+    say("Refining the mesh (Chew's Algorithm A" +
+        (sw.quality ? ", smallest angle " + format_number(sw.min_angle) + " degrees" : std::string()) + ").");
+    QualityOptions q;
+    q.min_angle = sw.quality ? sw.min_angle : 0.0;
+    q.max_area = sw.max_area;
+    q.region_areas = sw.regional_areas;
+    if (sw.steiner_limit) q.max_steiner = sw.max_steiner;
+    q.split_segments = !sw.no_boundary_steiner;
+    q.off_centers = sw.off_centers;
+    q.min_edge = sw.min_edge;
+    const bool refine_bar = !sw.quiet && isatty(2) != 0;
+    if (refine_bar)
+      q.progress = [](double f) {
+        const int width = 40, done = static_cast<int>(f * width + 0.5);
+        std::fprintf(stderr, "\r  [%.*s%*s] refining", done, "========================================", width - done, "");
+        return true;
+      };
+    refined = refine(tr, domain, q);
+    if (refine_bar) std::fprintf(stderr, "\r%60s\r", "");
+    domain = std::move(refined.domain);
+    t_refine = seconds_since(t_refine0);
+    if (!refined.unrefined.empty())
+      std::cerr << "gqmesh: warning: " << in_path << ": " << refined.unrefined.size()
+                << " triangles left below the bounds (" << unrefined_summary(refined) << ")\n";
+  }
 
   // Output numbering: input vertices keep their numbers (a merged duplicate keeps its line, with the
   // coordinates of the vertex it was merged into); constructed vertices follow in creation order.
@@ -500,7 +698,7 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   // Everything to write is in `mesh` now: release the triangulation first (less memory at the peak).
   const std::size_t mesh_vertices = tr.live_vertex_count();
   tr = Triangulation();
-  const double t_mesh = seconds_since(t_build0);
+  const double t_mesh = seconds_since(t_build0) - t_refine;
 
   // Write.
   const auto t_write0 = std::chrono::steady_clock::now();
@@ -515,7 +713,9 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   if (sw.poly && !sw.no_poly) jobs.emplace_back(out + ".poly", [&](const std::string& p) { io::write_poly(p, mesh, wopt); });
   if (sw.edges) jobs.emplace_back(out + ".edge", [&](const std::string& p) { io::write_edge(p, mesh, wopt); });
   if (sw.neighbors) jobs.emplace_back(out + ".neigh", [&](const std::string& p) { io::write_neigh(p, mesh, wopt); });
-  if (!sw.svg.empty()) jobs.emplace_back(sw.svg, [&](const std::string& p) { io::write_svg(p, mesh); });
+  io::SvgOptions svg_options;
+  svg_options.colour_by_angle = true;
+  if (!sw.svg.empty()) jobs.emplace_back(sw.svg, [&](const std::string& p) { io::write_svg(p, mesh, svg_options); });
   if (!sw.vtk.empty()) jobs.emplace_back(sw.vtk, [&](const std::string& p) { io::write_vtk(p, mesh); });
   if (!sw.msh.empty()) jobs.emplace_back(sw.msh, [&](const std::string& p) { io::write_msh(p, mesh); });
   if (!sw.obj.empty()) jobs.emplace_back(sw.obj, [&](const std::string& p) { io::write_obj(p, mesh, sw.command_line); });
@@ -547,8 +747,9 @@ int run_triangulate(const std::vector<std::string_view>& args) {
                 << " merged into a neighbour;\n    largest distance of a written crossing vertex from its exact point: "
                 << rounding.max_displacement << ")\n";
     }
+    if (refining) print_refinement(std::cout, refined, mesh);
     std::cout << "\n  Read: " << t_read << " s, triangulate: " << t_build << " s, round: " << t_round
-              << " s, output data: " << (t_mesh - t_build - t_round)
+              << " s, refine: " << t_refine << " s, output data: " << (t_mesh - t_build - t_round)
               << " s, write: " << t_write << " s, total: " << seconds_since(t_start) << " s\n";
   }
   return 0;

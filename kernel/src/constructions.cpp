@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <utility>
 #include <cstdint>
 #include <initializer_list>
 #include <limits>
@@ -583,6 +584,33 @@ int shell_exponent(const Segment2& s) {
   while (times_pow2(nine, 2 * k) > l2x4) --k;
   while (times_pow2(nine, 2 * k) <= l2) ++k;
   return static_cast<int>(k);
+}
+
+double smallest_angle_degrees(const Triangle2& t) noexcept {
+  // The angle at the vertex facing the shortest side, as atan2(|u x w|, u . w) of the two sides
+  // there, scaled by a power of two so that neither product underflows nor overflows.
+  const Point2 p[3] = {t.a, t.b, t.c};
+  double shortest = INFINITY;
+  int at = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double l = std::hypot(p[(i + 1) % 3].x - p[(i + 2) % 3].x, p[(i + 1) % 3].y - p[(i + 2) % 3].y);
+    if (!(l > 0) || !std::isfinite(l)) return 0.0;
+    if (l < shortest) {
+      shortest = l;
+      at = i;
+    }
+  }
+  const Point2 &o = p[at], &q = p[(at + 1) % 3], &r = p[(at + 2) % 3];
+  double ux = q.x - o.x, uy = q.y - o.y, wx = r.x - o.x, wy = r.y - o.y;
+  const double m = std::max({std::fabs(ux), std::fabs(uy), std::fabs(wx), std::fabs(wy)});
+  const int e = std::ilogb(m);
+  ux = std::ldexp(ux, -e);
+  uy = std::ldexp(uy, -e);
+  wx = std::ldexp(wx, -e);
+  wy = std::ldexp(wy, -e);
+  const double cross = std::fabs(ux * wy - uy * wx), dot = ux * wx + uy * wy;
+  if (!(cross > 0)) return 0.0;
+  return std::atan2(cross, dot) * (180.0 / 3.14159265358979323846);
 }
 
 }  // namespace gq

@@ -86,6 +86,7 @@ void Impl::set_triangle(Tr& tr, TriangleId t, VertexId a, VertexId b, VertexId c
   const bool real = a != infinite_vertex && b != infinite_vertex && c != infinite_vertex;
   if (real && !was_real) ++tr.real_triangles_;
   if (!real && was_real) --tr.real_triangles_;
+  if (tr.changed_ != nullptr) tr.changed_->push_back(t);
 }
 
 void Impl::ensure_labels(Tr& tr) {

@@ -68,7 +68,7 @@ inline int oracle_orientation(const Point2& a, const Point2& b, const Point2& c)
 inline bool degenerate(const Triangle2& t) { return oracle_orientation(t.a, t.b, t.c) == 0; }
 
 // The smallest angle in degrees, in double (for sorting inputs into categories only).
-inline double smallest_angle_degrees(const Triangle2& t) {
+inline double oracle_smallest_angle_degrees(const Triangle2& t) {
   const auto angle = [](const Point2& o, const Point2& p, const Point2& q) {
     const double ux = p.x - o.x, uy = p.y - o.y, vx = q.x - o.x, vy = q.y - o.y;
     return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * (180.0 / 3.14159265358979323846);
@@ -80,7 +80,7 @@ inline double smallest_angle_degrees(const Triangle2& t) {
 inline Triangle2 well_shaped_triangle(Rng& rng, double min_degrees = 10.0) {
   for (;;) {
     const Triangle2 t{random_point(rng), random_point(rng), random_point(rng)};
-    if (!degenerate(t) && smallest_angle_degrees(t) >= min_degrees) return t;
+    if (!degenerate(t) && oracle_smallest_angle_degrees(t) >= min_degrees) return t;
   }
 }
 

@@ -27,6 +27,17 @@ add_executable(test_mesher_cdt
 target_link_libraries(test_mesher_cdt PRIVATE gq::mesher gq_test_support Boost::unit_test_framework)
 target_compile_definitions(test_mesher_cdt PRIVATE BOOST_TEST_DYN_LINK)
 gq_target_options(test_mesher_cdt)
+# Refinement (Chew's Algorithm A).
+set(GQ_MESHER_REFINE_SUITES refine_quality refine_size_and_budget)
+add_executable(test_mesher_refine main.cpp refine_quality.cpp)
+target_link_libraries(test_mesher_refine PRIVATE gq::mesher gq_test_support Boost::unit_test_framework)
+target_compile_definitions(test_mesher_refine PRIVATE BOOST_TEST_DYN_LINK)
+gq_target_options(test_mesher_refine)
+foreach(suite IN LISTS GQ_MESHER_REFINE_SUITES)
+  add_test(NAME mesher.${suite} COMMAND test_mesher_refine --run_test=${suite} --log_level=message)
+  set_tests_properties(mesher.${suite} PROPERTIES LABELS "unit;mesher" TIMEOUT 600)
+endforeach()
+
 foreach(suite IN LISTS GQ_MESHER_CDT_SUITES)
   add_test(NAME mesher.${suite} COMMAND test_mesher_cdt --run_test=${suite} --log_level=message)
   set_tests_properties(mesher.${suite} PROPERTIES LABELS "unit;mesher" TIMEOUT 600)

@@ -95,10 +95,11 @@ gq_target_options(write_test_points)
 #   [ABSENT <file>...] [STDERR <regex>] [STDOUT <regex>] [FILE_MATCHES <file>=<regex>] [TWICE]
 #   [VERIFY <base>]: check_written_mesh <first input> <base> after the run)
 #   [GENERATE <file> <n>]: write_test_points <file> <n> first; <file> is then the first input)
+#   [VERIFY_OPTIONS <opt>...]: more arguments for check_written_mesh)
 set(run_mesh ${CMAKE_CURRENT_SOURCE_DIR}/run_mesh.cmake)
 set(mesh_inputs ${inputs}/mesh)
 function(gq_mesh_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "TWICE" "EXIT;STDERR;STDOUT;FILE_MATCHES;VERIFY" "INPUTS;ARGS;EXPECT;ABSENT;GENERATE")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "TWICE" "EXIT;STDERR;STDOUT;FILE_MATCHES;VERIFY" "INPUTS;ARGS;EXPECT;ABSENT;GENERATE;VERIFY_OPTIONS")
   list(GET arg_INPUTS 0 first_input)
   get_filename_component(first_input "${first_input}" NAME)
   if(arg_GENERATE)
@@ -127,7 +128,12 @@ function(gq_mesh_test name)
     list(APPEND defs "-DGENERATE=$<TARGET_FILE:write_test_points>|${generate}")
   endif()
   if(DEFINED arg_VERIFY)
-    list(APPEND defs "-DVERIFY=$<TARGET_FILE:check_written_mesh>|@DIR@/${first_input}|@DIR@/${arg_VERIFY}")
+    string(REPLACE ";" "|" verify_options "${arg_VERIFY_OPTIONS}")
+    set(verify "$<TARGET_FILE:check_written_mesh>|@DIR@/${first_input}|@DIR@/${arg_VERIFY}")
+    if(verify_options)
+      string(APPEND verify "|${verify_options}")
+    endif()
+    list(APPEND defs "-DVERIFY=${verify}")
   endif()
   add_test(NAME tools.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${run_mesh})
   set_tests_properties(tools.${name} PROPERTIES LABELS "unit;tools;cli" TIMEOUT 120)
@@ -168,6 +174,21 @@ gq_mesh_test(mesh_other_formats EXIT 0 INPUTS square_with_hole.poly
              EXPECT m.svg m.vtk m.msh m.obj)
 gq_mesh_test(mesh_collinear_points_give_no_triangle EXIT 0 INPUTS collinear.node ARGS -Q collinear.node
              EXPECT collinear.1.node collinear.1.ele STDERR "collinear" FILE_MATCHES "collinear.1.ele=^0 3 0\n")
+# Quality meshing (-q, -a, -S): the written mesh read back and checked exactly.
+gq_mesh_test(mesh_quality_30_degrees EXIT 0 INPUTS square_with_hole.poly ARGS -pq30V --check square_with_hole.poly
+             EXPECT square_with_hole.1.node square_with_hole.1.ele square_with_hole.1.poly TWICE
+             STDOUT "Angle histogram" VERIFY square_with_hole.1 VERIFY_OPTIONS --min-angle 30)
+gq_mesh_test(mesh_quality_with_an_area_bound EXIT 0 INPUTS square_with_hole.poly ARGS -pq -a0.01 -Q --check square_with_hole.poly
+             EXPECT square_with_hole.1.ele VERIFY square_with_hole.1 VERIFY_OPTIONS --min-angle 30 --max-area 0.01)
+gq_mesh_test(mesh_quality_of_a_point_set EXIT 0 INPUTS points.node ARGS -q -Q --check points.node
+             EXPECT points.1.node points.1.ele VERIFY points.1 VERIFY_OPTIONS --min-angle 30)
+gq_mesh_test(mesh_quality_with_crossings EXIT 0 INPUTS crossing.poly ARGS -pq -Q --check crossing.poly
+             EXPECT crossing.1.ele VERIFY crossing.1)
+gq_mesh_test(mesh_quality_budget_warns EXIT 0 INPUTS square_with_hole.poly ARGS -pqa0.0001S10 -Q square_with_hole.poly
+             EXPECT square_with_hole.1.ele STDERR "left below the bounds [(][0-9]+ by the Steiner point budget")
+gq_mesh_test(mesh_quality_rejects_a_bad_angle EXIT 2 INPUTS square_with_hole.poly ARGS -pq40 square_with_hole.poly
+             STDERR "-q takes an angle" ABSENT square_with_hole.1.node)
+
 # Bad input: exit 1, the file and line named, no output left behind.
 gq_mesh_test(mesh_rejects_a_nan_coordinate EXIT 1 INPUTS nan_coordinate.node ARGS nan_coordinate.node
              STDERR "nan_coordinate[.]node:3:" ABSENT nan_coordinate.1.node nan_coordinate.1.ele)
@@ -181,5 +202,5 @@ gq_mesh_test(mesh_rejects_an_empty_file EXIT 1 INPUTS empty.node ARGS empty.node
              ABSENT empty.1.node)
 gq_mesh_test(mesh_rejects_a_missing_file EXIT 1 INPUTS empty.node ARGS no_such_file.node STDERR "no_such_file[.]node"
              ABSENT no_such_file.1.node)
-gq_mesh_test(mesh_unsupported_switch_exits_2 EXIT 2 INPUTS points.node ARGS -q30 points.node STDERR "-q"
+gq_mesh_test(mesh_unsupported_switch_exits_2 EXIT 2 INPUTS points.node ARGS -r points.node STDERR "-r"
              ABSENT points.1.node)

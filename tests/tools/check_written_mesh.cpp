@@ -8,6 +8,9 @@
 // same checks but the segments', and also every vertex in a triangle or written at the coordinates
 // of one that is (nothing lost), and Triangle's markers: a vertex's own nonzero marker, else 1 on
 // the boundary of the written triangles, else 0.
+// Options after the two names: --min-angle 30 (every written triangle's smallest angle is at least
+// 30 degrees, exactly: its shortest edge at least its circumradius) and --max-area A (every written
+// triangle's area at most A, exactly).
 #include <gq/io/triangle_format.hpp>
 
 #include <gmpxx.h>
@@ -15,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <map>
 #include <queue>
@@ -44,8 +48,21 @@ double ulps_from_line(const gq::Point2& p, const gq::Point2& a, const gq::Point2
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: check_written_mesh INPUT.poly|INPUT.node OUTPUT_BASE\n");
+  bool min_angle_30 = false;
+  double max_area = 0;
+  for (int i = 3; i < argc; ++i) {
+    const std::string o = argv[i];
+    if (o == "--min-angle" && i + 1 < argc && std::string(argv[i + 1]) == "30") {
+      min_angle_30 = true;
+      ++i;
+    } else if (o == "--max-area" && i + 1 < argc) {
+      max_area = std::strtod(argv[++i], nullptr);
+    } else {
+      argc = 0;
+    }
+  }
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: check_written_mesh INPUT.poly|INPUT.node OUTPUT_BASE [--min-angle 30] [--max-area A]\n");
     return 2;
   }
   const std::string base = argv[2];
@@ -65,6 +82,25 @@ int main(int argc, char** argv) {
       const auto& tr = ele.triangles[t];
       if (orient(P[tr[0]], P[tr[1]], P[tr[2]]) <= 0)
         problems.push_back("triangle " + std::to_string(t) + " is not strictly counterclockwise in the written coordinates");
+      if (min_angle_30) {
+        // The smallest angle is at least 30 degrees iff the shortest edge is at least the
+        // circumradius: 4 s^2 cross^2 >= a^2 b^2 c^2 (squared lengths a^2, b^2, c^2, s^2 the least).
+        mpq_class l2[3];
+        for (std::size_t k = 0; k < 3; ++k) {
+          const gq::Point2 &u = P[tr[k]], &w = P[tr[(k + 1) % 3]];
+          l2[k] = (q(w.x) - q(u.x)) * (q(w.x) - q(u.x)) + (q(w.y) - q(u.y)) * (q(w.y) - q(u.y));
+        }
+        const gq::Point2 &a = P[tr[0]], &b = P[tr[1]], &c = P[tr[2]];
+        const mpq_class cross = (q(b.x) - q(a.x)) * (q(c.y) - q(a.y)) - (q(b.y) - q(a.y)) * (q(c.x) - q(a.x));
+        const mpq_class s2 = std::min({l2[0], l2[1], l2[2]});
+        if (4 * s2 * cross * cross < l2[0] * l2[1] * l2[2])
+          problems.push_back("triangle " + std::to_string(t) + " has an angle below 30 degrees");
+      }
+      if (max_area > 0) {
+        const gq::Point2 &a = P[tr[0]], &b = P[tr[1]], &c = P[tr[2]];
+        const mpq_class cross = (q(b.x) - q(a.x)) * (q(c.y) - q(a.y)) - (q(b.y) - q(a.y)) * (q(c.x) - q(a.x));
+        if (cross > 2 * q(max_area)) problems.push_back("triangle " + std::to_string(t) + " is larger than the area bound");
+      }
       for (std::size_t k = 0; k < 3; ++k)
         if (!directed.insert({tr[k], tr[(k + 1) % 3]}).second)
           problems.push_back("directed edge " + std::to_string(tr[k]) + "->" + std::to_string(tr[(k + 1) % 3]) + " used twice");

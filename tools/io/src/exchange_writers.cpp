@@ -1,6 +1,7 @@
 // The exchange formats: SVG (a picture), legacy VTK, Gmsh MSH 4.1 and Wavefront OBJ.
 #include <gq/io/files.hpp>
 #include <gq/io/writers.hpp>
+#include <gq/kernel/constructions.hpp>
 
 #include <gq/kernel/error.hpp>
 
@@ -110,16 +111,49 @@ void put_svg(TextBuffer& out, const MeshData& mesh, const SvgOptions& options) {
   if (!options.title.empty()) out.put("<title>" + xml_escaped(options.title) + "</title>\n");
 
   if (!mesh.triangles.empty()) {
-    out.put("<path fill=\"#dce6f2\" stroke=\"#34507a\" stroke-width=\"" + svg_number(thin) +
-            "\" stroke-linejoin=\"round\" d=\"");
-    for (const auto& t : mesh.triangles) {
-      char* p = out.room(3 * (2 * max_real_chars + 2) + 2);
-      p = put_svg_point(put_char(p, 'M'), f, mesh.points[t[0]]);
-      p = put_svg_point(put_char(p, 'L'), f, mesh.points[t[1]]);
-      p = put_svg_point(put_char(p, 'L'), f, mesh.points[t[2]]);
-      out.commit(put_char(p, 'Z'));
+    struct Band {
+      const char* fill;
+      const char* label;
+    };
+    static constexpr Band plain[] = {{"#dce6f2", ""}};
+    static constexpr Band bands[] = {{"#e4572e", "below 20"}, {"#f3a712", "20 to 30"}, {"#b5d99c", "30 to 40"}, {"#a9c8e8", "40 and up"}};
+    const std::size_t count = options.colour_by_angle ? 4 : 1;
+    std::vector<std::uint8_t> band(mesh.triangles.size(), 0);
+    std::size_t used[4] = {};
+    if (options.colour_by_angle)
+      for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const auto& t = mesh.triangles[i];
+        const double a = smallest_angle_degrees(Triangle2{mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]});
+        band[i] = static_cast<std::uint8_t>(a < 20 ? 0 : a < 30 ? 1 : a < 40 ? 2 : 3);
+        ++used[band[i]];
+      }
+    for (std::size_t b = 0; b < count; ++b) {
+      if (options.colour_by_angle && used[b] == 0) continue;
+      out.put(std::string("<path fill=\"") + (options.colour_by_angle ? bands[b].fill : plain[0].fill) +
+              "\" stroke=\"#34507a\" stroke-width=\"" + svg_number(thin) + "\" stroke-linejoin=\"round\" d=\"");
+      for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        if (band[i] != b) continue;
+        const auto& t = mesh.triangles[i];
+        char* p = out.room(3 * (2 * max_real_chars + 2) + 2);
+        p = put_svg_point(put_char(p, 'M'), f, mesh.points[t[0]]);
+        p = put_svg_point(put_char(p, 'L'), f, mesh.points[t[1]]);
+        p = put_svg_point(put_char(p, 'L'), f, mesh.points[t[2]]);
+        out.commit(put_char(p, 'Z'));
+      }
+      out.put("\"/>\n");
     }
-    out.put("\"/>\n");
+    if (options.colour_by_angle) {
+      // The legend, in the top margin: a swatch and a count per colour used.
+      double x = 0;
+      for (std::size_t b = 0; b < 4; ++b) {
+        if (used[b] == 0) continue;
+        out.put("<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(-margin + 4) + "\" width=\"10\" height=\"10\" fill=\"" +
+                bands[b].fill + "\" stroke=\"#34507a\" stroke-width=\"0.5\"/>\n<text x=\"" + svg_number(x + 14) + "\" y=\"" +
+                svg_number(-margin + 13) + "\" font-family=\"sans-serif\" font-size=\"10\">smallest angle " + bands[b].label +
+                " degrees: " + std::to_string(used[b]) + "</text>\n");
+        x += 190;
+      }
+    }
   }
 
   // The constrained edges: the segments, or else the edges with a nonzero boundary marker.

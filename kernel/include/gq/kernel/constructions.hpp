@@ -87,4 +87,8 @@ Approx2 split_at_power_of_two(const Segment2& s, int k);
 /// Decided exactly. Throws gq::Error if the segment is degenerate.
 int shell_exponent(const Segment2& s);
 
+/// The smallest angle of the triangle in degrees, approximately (a few ulps; for reports, histograms
+/// and drawings, not for decisions: smallest_angle_below decides exactly). 0 when degenerate.
+double smallest_angle_degrees(const Triangle2& t) noexcept;
+
 }  // namespace gq

@@ -250,6 +250,14 @@ class Triangulation {
   /// The real triangles as vertex triples (counterclockwise), in slot order.
   std::vector<std::array<VertexId, 3>> triangles() const;
 
+  // --- Change log -------------------------------------------------------------------------------
+
+  /// From now on, appends to *log the slot of every triangle (real or ghost) that an operation
+  /// writes, created or changed, possibly more than once; nullptr stops it. For an algorithm that
+  /// re-examines only what changed (a refinement loop). A slot freed and not written again is not
+  /// reported: check is_free_slot(). The log must outlive the recording.
+  void record_changes(std::vector<TriangleId>* log) noexcept { changed_ = log; }
+
  private:
   friend class TriangulationAccess;  // validate() and the tests' white-box checks
 
@@ -277,6 +285,7 @@ class Triangulation {
   std::size_t live_vertices_ = 0;
   std::size_t real_triangles_ = 0;
   CornerId hint_ = no_index;  // where point location starts
+  std::vector<TriangleId>* changed_ = nullptr;  // record_changes()
   std::uint64_t walk_rng_ = 0x9e3779b97f4a7c15ull;
 
   // Scratch (kept to avoid reallocation).

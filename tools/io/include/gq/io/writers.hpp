@@ -90,6 +90,9 @@ class PendingNodeFile {
 struct SvgOptions {
   bool draw_vertices = false;  ///< a dot per vertex
   std::string title;           ///< written as the <title> element when not empty
+  /// Fill each triangle by its smallest angle: red below 20 degrees, orange from 20 to 30, light
+  /// green from 30 to 40, blue from 40 (one path per colour, with a legend); else one colour.
+  bool colour_by_angle = false;
 };
 
 /// SVG: the mesh drawn upright (y up), scaled so that its longer side is 1000 user units, inside a

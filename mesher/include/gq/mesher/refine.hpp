@@ -1,0 +1,116 @@
+// Guaranteed-quality refinement of a constrained Delaunay triangulation: Chew's Algorithm A (1993,
+// section 2), made practical.
+//
+// Every kept triangle is graded: it passes when it is well-shaped (its smallest angle is at least
+// the bound, decided exactly by gq::smallest_angle_below) and well-sized (a size function, an area
+// bound, the region's area bound, a user test). The largest failing triangle (largest circumcircle)
+// is taken first: Travel from one of its vertices toward its circumcenter; if the circumcenter is
+// reached it is inserted (a free vertex); if a constrained edge blocks the way, that edge is split
+// (in halves; in thirds when its length lies in [2 sqrt(3) h, 4 h], h computed from the input as the
+// paper defines it) and every free vertex closer to a new split vertex than the new edges are long
+// (line of sight) is deleted. Input and split vertices are never deleted.
+//
+// Small input angles: an input vertex where two segments meet at less than 60 degrees is a protected
+// corner. An edge at such a corner is split where a circle of power-of-two radius around the corner
+// crosses it (concentric shells, Ruppert and Shewchuk), so the vertices on the two segments lie at
+// equal distances from the corner, and a triangle below the bound whose shortest edge joins the two
+// segments of such a corner (or the corner itself to one of them) is exempt: the input forces it.
+// Only exempt triangles may stay below the bound; the report lists each with its corner.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <gq/kernel/geometry.hpp>
+#include <gq/mesher/domain.hpp>
+#include <gq/mesher/triangulation.hpp>
+
+namespace gq {
+
+/// What refine() aims for and the limits it works within.
+struct QualityOptions {
+  /// The smallest angle a triangle may have, in degrees: 0 for none, else in [1, 34] (gq::Error
+  /// otherwise; above 34 degrees termination is not assured). 30 is decided exactly.
+  double min_angle = 30.0;
+  /// > 0: triangles of larger area fail (Triangle's -a with a number).
+  double max_area = 0.0;
+  /// Use the per-triangle area bounds of the domain (region seeds with max_area > 0; Triangle's -a
+  /// without a number).
+  bool region_areas = true;
+  /// When set, a triangle fails when its circumradius exceeds size(circumcenter) (h(x, y) of the
+  /// paper; values <= 0 or NaN count as no bound there).
+  std::function<double(const Point2&)> size;
+  /// When set, a triangle (counterclockwise a, b, c) fails when this returns true: any grading
+  /// function. It must accept every small enough well-shaped triangle, or refinement goes on until
+  /// the budget stops it.
+  std::function<bool(const Point2& a, const Point2& b, const Point2& c)> too_big;
+  /// Insert Üngör's off-centers instead of circumcenters for skinny triangles: fewer triangles at
+  /// the same bound.
+  bool off_centers = false;
+  /// false (Triangle's -Y): no vertex is added on a segment; a triangle whose circumcenter lies
+  /// beyond a segment is then left unrefined (reported).
+  bool split_segments = true;
+  /// The most vertices refine() may add (Triangle's -S; 0: none at all). The default is no limit.
+  std::size_t max_steiner = std::numeric_limits<std::size_t>::max();
+  /// No edge shorter than this is created: an insertion or split that would is not made and the
+  /// triangle is left unrefined (reported). 0: h / 4096, h the paper's bound from the input (which
+  /// no edge falls below on an input without corners under 60 degrees), but at least 2^-40 of the
+  /// mesh's extent (the larger of its size and its largest coordinate).
+  double min_edge = 0.0;
+  /// Progress and cancellation (gq::Cancelled; the triangulation is then a valid CDT).
+  ProgressCallback progress;
+};
+
+/// A triangle below the angle bound that the input forces: its shortest edge joins the two segments
+/// of a protected corner (an input angle under 60 degrees), or that corner to one of them.
+struct ExemptTriangle {
+  TriangleId triangle = no_index;
+  VertexId corner = no_index;       ///< the apex of the small input angle
+  double corner_degrees = 0.0;      ///< that angle (approximate)
+  double smallest_degrees = 0.0;    ///< the triangle's smallest angle (approximate)
+};
+
+/// A failing triangle refine() left as it is, and why.
+struct UnrefinedTriangle {
+  enum class Reason {
+    steiner_budget,  ///< QualityOptions::max_steiner reached
+    edge_floor,      ///< the new edges would be shorter than the floor (for example a vertex one ulp from a segment)
+    no_segment_split,  ///< the circumcenter lies beyond a segment and split_segments is false
+    not_representable,  ///< the point to insert rounds onto a vertex or an edge it may not lie on
+  };
+  TriangleId triangle = no_index;
+  Reason reason = Reason::edge_floor;
+  double smallest_degrees = 0.0;
+};
+
+/// What refine() did.
+struct RefineReport {
+  std::size_t inserted = 0;   ///< circumcenters (or off-centers) inserted
+  std::size_t split_vertices = 0;  ///< vertices added on segments
+  std::size_t deleted = 0;    ///< free vertices deleted near new split vertices
+  std::size_t hull_segments = 0;  ///< convex hull edges made constrained (a domain with convex_hull)
+  double h = 0.0;             ///< the paper's h, from the input
+  double min_edge = 0.0;      ///< the edge floor used
+  /// The smallest angle of any kept triangle that is not exempt, in degrees (approximate; 60 for
+  /// no triangle), and of all kept triangles.
+  double smallest_angle = 60.0;
+  double smallest_angle_all = 60.0;
+  std::vector<ExemptTriangle> exempt;
+  std::vector<UnrefinedTriangle> unrefined;
+  /// The protected corners: input vertices where segments meet at under 60 degrees.
+  std::vector<VertexId> corners;
+  /// Which triangles of the refined triangulation are kept, with their attributes and area bounds.
+  Domain domain;
+};
+
+/// Refines the kept triangles of `tr` (those `domain` marks inside) until every one passes or is
+/// exempt, or the budget stops it. Hull edges of kept triangles are made constrained first (new
+/// segment ids after the largest in use). Post: tr is a valid CDT with every input vertex and
+/// segment (validate() passes); the report's domain classifies its slots. Throws gq::Error for bad
+/// options, gq::Cancelled from the progress callback.
+RefineReport refine(Triangulation& tr, const Domain& domain, const QualityOptions& options = {});
+
+}  // namespace gq

@@ -1,0 +1,666 @@
+// Chew's Algorithm A (see refine.hpp): grading, the priority queue of failing triangles, Travel
+// toward the circumcenter, Insert or Split with the deletion of nearby circumcenter vertices.
+//
+// Every operation reports the triangle slots it wrote (Triangulation::record_changes); those are
+// the only triangles to tag with their region and to grade again. An insertion of a free vertex,
+// its flips and a deletion never cross a constrained edge, and region boundaries are constrained,
+// so every triangle they write lies in the region of the triangle they started from; a split
+// writes triangles on the two sides of the split edge, told apart by turning around each new vertex.
+#include <gq/mesher/refine.hpp>
+
+#include <gq/kernel/constructions.hpp>
+#include <gq/kernel/error.hpp>
+#include <gq/kernel/number_types.hpp>
+#include <gq/kernel/predicates.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <queue>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gq {
+
+namespace {
+
+using Tr = Triangulation;
+
+inline CornerId next_corner(CornerId c) { return Tr::next(c); }
+inline CornerId prev_corner(CornerId c) { return Tr::prev(c); }
+
+// A region class: the attribute and area bound its triangles share.
+struct RegionClass {
+  double attribute = 0.0;
+  double max_area = -1.0;
+};
+
+// A failing triangle waiting in the queue: the slot with its vertices when it was graded (stale
+// when the slot holds other vertices now), keyed by the circumradius.
+struct Entry {
+  double key;
+  TriangleId t;
+  std::array<VertexId, 3> v;
+  bool operator<(const Entry& o) const { return key < o.key || (key == o.key && v > o.v); }
+};
+
+// A protected corner: two segments meeting at input vertex `apex` at under 60 degrees.
+struct Corner {
+  VertexId apex;
+  std::vector<SegmentId> first, second;  // the segments of the two edges at the apex
+  double degrees;
+};
+
+// The circumcenter in doubles, for grading and the queue's order (the point inserted comes from the
+// kernel's certified construction): offsets scaled by a power of two first, so that tiny and huge
+// triangles neither underflow nor overflow. r receives the circumradius (infinite when degenerate).
+Point2 circumcenter_plain(const Point2& a, const Point2& b, const Point2& c, double& r) {
+  double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+  const double m = std::max({std::fabs(bx), std::fabs(by), std::fabs(cx), std::fabs(cy)});
+  const int e = m > 0 && std::isfinite(m) ? std::ilogb(m) : 0;
+  bx = std::ldexp(bx, -e);
+  by = std::ldexp(by, -e);
+  cx = std::ldexp(cx, -e);
+  cy = std::ldexp(cy, -e);
+  const double d = 2.0 * (bx * cy - by * cx);
+  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  const double ux = (cy * b2 - by * c2) / d, uy = (bx * c2 - cx * b2) / d;
+  if (!std::isfinite(ux) || !std::isfinite(uy)) {
+    r = INFINITY;
+    return a;
+  }
+  r = std::ldexp(std::hypot(ux, uy), e);
+  return {a.x + std::ldexp(ux, e), a.y + std::ldexp(uy, e)};
+}
+
+double distance(const Point2& p, const Point2& q) { return std::hypot(p.x - q.x, p.y - q.y); }
+
+// Whether the angle between the vectors u and w is under 60 degrees, exactly:
+// u.w > 0 and 4 (u.w)^2 > |u|^2 |w|^2.
+bool angle_below_60(const Point2& apex, const Point2& a, const Point2& b) {
+  const Rational ux = to_rational(a.x) - to_rational(apex.x), uy = to_rational(a.y) - to_rational(apex.y);
+  const Rational wx = to_rational(b.x) - to_rational(apex.x), wy = to_rational(b.y) - to_rational(apex.y);
+  const Rational dot = ux * wx + uy * wy;
+  if (dot <= 0) return false;
+  return 4 * dot * dot > (ux * ux + uy * uy) * (wx * wx + wy * wy);
+}
+
+double angle_degrees(const Point2& apex, const Point2& a, const Point2& b) {
+  const double ux = a.x - apex.x, uy = a.y - apex.y, wx = b.x - apex.x, wy = b.y - apex.y;
+  return std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180.0 / 3.14159265358979323846;
+}
+
+class Refiner {
+ public:
+  Refiner(Tr& tr, const Domain& domain, const QualityOptions& opt, RefineReport& report)
+      : tr_(tr), domain_(domain), opt_(opt), rep_(report) {}
+
+  void run();
+
+ private:
+  using Reason = UnrefinedTriangle::Reason;
+
+  void classify();
+  void constrain_boundary();
+  void find_corners();
+  void compute_h();
+  void grade(TriangleId t);
+  void grade_changed();
+  bool fails_shape(const Point2& a, const Point2& b, const Point2& c) const;
+  bool fails_size(TriangleId t, const Point2& a, const Point2& b, const Point2& c) const;
+  std::optional<std::size_t> exempt_corner(TriangleId t) const;
+  bool on_segments(VertexId v, const std::vector<SegmentId>& segs) const;
+  void refine_triangle(const Entry& e);
+  bool split_edge(CornerId k, const Entry& e);
+  void delete_near(VertexId s, double l);
+  void give_up(const Entry& e, Reason why);
+  bool current(const Entry& e) const;
+  std::array<VertexId, 3> vertices(TriangleId t) const {
+    return {tr_.vertex(3 * t), tr_.vertex(3 * t + 1), tr_.vertex(3 * t + 2)};
+  }
+  void tag_changed(std::uint32_t cls) {
+    for (const TriangleId u : log_) tag(u, cls);
+  }
+  void tag(TriangleId u, std::uint32_t cls) {
+    if (u >= cls_.size()) cls_.resize(tr_.triangle_slots(), no_index);
+    cls_[u] = tr_.is_real(u) ? cls : no_index;
+  }
+  std::uint32_t cls_of(TriangleId u) const { return u < cls_.size() ? cls_[u] : no_index; }
+  void finish();
+
+  Tr& tr_;
+  const Domain& domain_;
+  const QualityOptions& opt_;
+  RefineReport& rep_;
+  std::optional<AngleBound> bound_;
+  std::vector<RegionClass> classes_;
+  std::vector<std::uint32_t> cls_;  // per slot: region class, or no_index (not kept)
+  std::vector<TriangleId> log_;
+  std::priority_queue<Entry> queue_;
+  std::vector<Corner> corners_;
+  std::vector<std::uint8_t> apex_;  // per vertex: a protected corner
+  std::map<std::array<VertexId, 3>, Reason> given_up_;  // sorted vertex triples
+  double floor_ = 0.0;
+  std::size_t added_ = 0;  // vertices added (inserted + split)
+  std::size_t steps_ = 0;
+};
+
+void Refiner::classify() {
+  cls_.assign(tr_.triangle_slots(), no_index);
+  std::map<std::pair<double, double>, std::uint32_t> ids;
+  for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {
+    if (!domain_.is_inside(t) || !tr_.is_real(t)) continue;
+    RegionClass c;
+    if (t < domain_.attribute.size()) c.attribute = domain_.attribute[t];
+    if (t < domain_.max_area.size()) c.max_area = domain_.max_area[t];
+    const auto [it, fresh] = ids.emplace(std::make_pair(c.attribute, c.max_area), static_cast<std::uint32_t>(classes_.size()));
+    if (fresh) classes_.push_back(c);
+    cls_[t] = it->second;
+  }
+}
+
+// Every edge between a kept triangle and anything else must be constrained (the hull edges of a
+// convex-hull domain are not yet): Travel then never leaves the domain.
+void Refiner::constrain_boundary() {
+  SegmentId next_id = 0;
+  for (const SegmentId s : tr_.segment_ids()) next_id = std::max(next_id, s + 1);
+  std::vector<std::array<VertexId, 2>> open;
+  for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {
+    if (cls_of(t) == no_index) continue;
+    for (CornerId c = 3 * t; c < 3 * t + 3; ++c) {
+      if (tr_.is_constrained(c)) continue;
+      if (cls_of(tr_.opposite(c) / 3) != no_index) continue;
+      open.push_back({tr_.vertex(next_corner(c)), tr_.vertex(prev_corner(c))});
+    }
+  }
+  for (const auto& e : open) {
+    if (tr_.insert_segment(e[0], e[1], next_id)) {
+      ++next_id;
+      ++rep_.hull_segments;
+    }
+  }
+}
+
+// Which segments pass through v: the labels of the constrained edges at v.
+std::vector<SegmentId> segments_through(const Tr& tr, VertexId v) {
+  std::vector<SegmentId> out;
+  const CornerId start = tr.corner_of(v);
+  if (start == no_index) return out;
+  CornerId c = start;
+  do {
+    // Triangle (v, x, y) with c at v: the edge v -> x is faced by prev(c).
+    if (tr.is_constrained(prev_corner(c)))
+      for (const SegmentId s : tr.segments_of(prev_corner(c))) out.push_back(s);
+    c = next_corner(tr.opposite(next_corner(c)));
+  } while (c != start);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void Refiner::find_corners() {
+  apex_.assign(tr_.vertex_count(), 0);
+  for (VertexId v = 0; v < tr_.vertex_count(); ++v) {
+    // Input vertices and crossings (two segments crossing at a small angle force it as much).
+    if (!tr_.is_live(v) || (tr_.kind(v) != VertexKind::input && tr_.kind(v) != VertexKind::crossing) ||
+        tr_.corner_of(v) == no_index)
+      continue;
+    // The constrained edges at v in counterclockwise order: corner prev(c) faces edge v -> x.
+    std::vector<CornerId> edges;
+    const CornerId start = tr_.corner_of(v);
+    CornerId c = start;
+    do {
+      if (tr_.is_constrained(prev_corner(c))) edges.push_back(c);
+      c = next_corner(tr_.opposite(next_corner(c)));
+    } while (c != start);
+    if (edges.size() < 2) continue;
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const CornerId ci = edges[i], cj = edges[(i + 1) % edges.size()];
+      // The wedge from edge v -> x_i counterclockwise to v -> x_j; kept when its first triangle is.
+      if (cls_of(ci / 3) == no_index) continue;
+      const VertexId xi = tr_.vertex(next_corner(ci)), xj = tr_.vertex(next_corner(cj));
+      if (xi == infinite_vertex || xj == infinite_vertex || xi == xj) continue;
+      const Point2 &pv = tr_.point(v), &pi = tr_.point(xi), &pj = tr_.point(xj);
+      if (orientation(pv, pi, pj) != Sign::positive) continue;  // a wedge of 180 degrees or more
+      if (!angle_below_60(pv, pi, pj)) continue;
+      corners_.push_back({v, tr_.segments_of(prev_corner(ci)), tr_.segments_of(prev_corner(cj)), angle_degrees(pv, pi, pj)});
+      apex_[v] = 1;
+    }
+  }
+  for (const Corner& k : corners_)
+    if (rep_.corners.empty() || rep_.corners.back() != k.apex) rep_.corners.push_back(k.apex);
+}
+
+// The paper's h: the smallest of the line-of-sight distances between sources that do not meet
+// and half the shortest source edge, taken over the CDT (nearest visible pairs are its edges, and
+// a vertex's nearest point on a segment it sees lies in a triangle on that segment).
+void Refiner::compute_h() {
+  double h = INFINITY;
+  for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {
+    if (!tr_.is_real(t)) continue;
+    for (CornerId c = 3 * t; c < 3 * t + 3; ++c) {
+      const Point2 &w = tr_.point(tr_.vertex(c)), &p = tr_.point(tr_.vertex(next_corner(c))),
+                   &q = tr_.point(tr_.vertex(prev_corner(c)));
+      const double len = distance(p, q);
+      if (!(len > 0)) continue;
+      if (!tr_.is_constrained(c)) {
+        h = std::min(h, len);
+        continue;
+      }
+      h = std::min(h, len / 2);
+      // The distance from the opposite vertex to the edge, where its foot lies inside the edge.
+      const double ex = (q.x - p.x) / len, ey = (q.y - p.y) / len;
+      const double along = (w.x - p.x) * ex + (w.y - p.y) * ey;
+      if (along > 0 && along < len) {
+        const double height = std::fabs(ex * (w.y - p.y) - ey * (w.x - p.x));
+        if (height > 0) h = std::min(h, height);
+      }
+    }
+  }
+  rep_.h = std::isfinite(h) ? h : 0.0;
+}
+
+bool Refiner::fails_shape(const Point2& a, const Point2& b, const Point2& c) const {
+  return bound_ && smallest_angle_below(Triangle2{a, b, c}, *bound_);
+}
+
+bool Refiner::fails_size(TriangleId t, const Point2& a, const Point2& b, const Point2& c) const {
+  const double area = 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  if (opt_.max_area > 0 && area > opt_.max_area) return true;
+  if (opt_.region_areas) {
+    const double m = classes_[cls_[t]].max_area;
+    if (m > 0 && area > m) return true;
+  }
+  if (opt_.size) {
+    double r = 0;
+    const Point2 cc = circumcenter_plain(a, b, c, r);
+    const double hh = opt_.size(cc);
+    if (hh > 0 && r > hh) return true;
+  }
+  if (opt_.too_big && opt_.too_big(a, b, c)) return true;
+  return false;
+}
+
+bool Refiner::on_segments(VertexId v, const std::vector<SegmentId>& segs) const {
+  const std::vector<SegmentId> through = segments_through(tr_, v);
+  for (const SegmentId s : segs)
+    if (std::binary_search(through.begin(), through.end(), s)) return true;
+  return false;
+}
+
+// The corner that forces triangle t below the bound, if any: its shortest edge joins the two
+// segments of a protected corner, or the apex to one of them while the third vertex lies on the other.
+std::optional<std::size_t> Refiner::exempt_corner(TriangleId t) const {
+  if (corners_.empty()) return std::nullopt;
+  const auto v = vertices(t);
+  double best = INFINITY;
+  std::uint32_t k = 0;  // the shortest edge faces corner k
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    const double l = distance(tr_.point(v[(i + 1) % 3]), tr_.point(v[(i + 2) % 3]));
+    if (l < best) {
+      best = l;
+      k = i;
+    }
+  }
+  const VertexId p = v[(k + 1) % 3], q = v[(k + 2) % 3], r = v[k];
+  for (std::size_t i = 0; i < corners_.size(); ++i) {
+    const Corner& cn = corners_[i];
+    for (const bool swap : {false, true}) {
+      const VertexId x = swap ? q : p, y = swap ? p : q;
+      const bool x_ok = x == cn.apex || on_segments(x, cn.first);
+      if (!x_ok) continue;
+      const bool y_ok = y == cn.apex || on_segments(y, cn.second);
+      if (!y_ok) continue;
+      if (x == cn.apex && !on_segments(r, cn.second) && r != cn.apex) continue;
+      if (y == cn.apex && !on_segments(r, cn.first) && r != cn.apex) continue;
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+void Refiner::grade(TriangleId t) {
+  if (cls_of(t) == no_index) return;
+  const auto v = vertices(t);
+  const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &c = tr_.point(v[2]);
+  bool fail = fails_shape(a, b, c) && !exempt_corner(t);
+  if (!fail) fail = fails_size(t, a, b, c);
+  if (!fail) return;
+  auto sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  if (given_up_.count(sorted) != 0) return;
+  double r = 0;
+  (void)circumcenter_plain(a, b, c, r);
+  queue_.push({r, t, v});
+}
+
+void Refiner::grade_changed() {
+  // A slot may be written several times by one operation: grade each once, in slot order.
+  std::sort(log_.begin(), log_.end());
+  log_.erase(std::unique(log_.begin(), log_.end()), log_.end());
+  for (const TriangleId u : log_) grade(u);
+  log_.clear();
+}
+
+bool Refiner::current(const Entry& e) const {
+  return e.t < tr_.triangle_slots() && vertices(e.t) == e.v && cls_of(e.t) != no_index;
+}
+
+void Refiner::give_up(const Entry& e, Reason why) {
+  auto sorted = e.v;
+  std::sort(sorted.begin(), sorted.end());
+  given_up_.emplace(sorted, why);
+}
+
+void Refiner::refine_triangle(const Entry& e) {
+  const Point2 &a = tr_.point(e.v[0]), &b = tr_.point(e.v[1]), &c = tr_.point(e.v[2]);
+  const Triangle2 tri{a, b, c};
+  Point2 target;
+  try {
+    target = opt_.off_centers && bound_ ? off_center(tri, *bound_).point : circumcenter(tri).point;
+  } catch (const Error&) {
+    give_up(e, Reason::not_representable);
+    return;
+  }
+  const double r = distance(target, a);
+  if (!(r >= floor_)) {
+    give_up(e, Reason::edge_floor);
+    return;
+  }
+  // Travel from a vertex whose wedge holds the target strictly, so that the sight line starts into
+  // the triangle (from a vertex on a segment it could otherwise leave on the segment's other side
+  // without crossing it). The vertex facing the longest edge always qualifies for a circumcenter.
+  VertexId source = e.v[0];
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    const Point2 &pi = tr_.point(e.v[i]), &pj = tr_.point(e.v[(i + 1) % 3]), &pk = tr_.point(e.v[(i + 2) % 3]);
+    if (orientation(pi, pj, target) == Sign::positive && orientation(pi, target, pk) == Sign::positive) {
+      source = e.v[i];
+      break;
+    }
+  }
+  const TravelResult path = tr_.travel(source, target);
+  CornerId blocked = no_index;
+  if (path.reached) {
+    const TriangleId t = path.triangle;
+    if (cls_of(t) == no_index) {  // (cannot happen: the domain's boundary is constrained)
+      give_up(e, Reason::not_representable);
+      return;
+    }
+    // The target on a constrained edge of its triangle: that edge blocks it.
+    int zeros = 0;
+    for (CornerId k = 3 * t; k < 3 * t + 3; ++k) {
+      const Sign s = orientation(tr_.point(tr_.vertex(next_corner(k))), tr_.point(tr_.vertex(prev_corner(k))), target);
+      if (s != Sign::zero) continue;
+      ++zeros;
+      if (tr_.is_constrained(k)) blocked = k;
+    }
+    if (zeros >= 2) {  // the target is a vertex
+      give_up(e, Reason::not_representable);
+      return;
+    }
+    if (blocked == no_index) {
+      if (added_ >= opt_.max_steiner) {
+        give_up(e, Reason::steiner_budget);
+        return;
+      }
+      const std::uint32_t cls = cls_of(t);
+      const std::size_t before = tr_.vertex_count();
+      tr_.insert(target, VertexKind::free);
+      if (tr_.vertex_count() == before) {
+        log_.clear();
+        give_up(e, Reason::not_representable);
+        return;
+      }
+      ++added_;
+      ++rep_.inserted;
+      tag_changed(cls);
+      grade_changed();
+      return;
+    }
+  } else {
+    blocked = path.corner;
+  }
+  if (blocked == no_index || !tr_.is_constrained(blocked)) {
+    give_up(e, Reason::not_representable);
+    return;
+  }
+  if (!opt_.split_segments) {
+    give_up(e, Reason::no_segment_split);
+    return;
+  }
+  if (!split_edge(blocked, e)) return;
+  // The triangle may still be there (the split vertex outside its circumcircle): try it again.
+  if (current(e)) queue_.push(e);
+}
+
+// Splits the constrained edge facing corner k (halves, thirds, or a concentric shell at a protected
+// corner), tags and grades what changed, and deletes the free vertices near the new vertices.
+bool Refiner::split_edge(CornerId k, const Entry& e) {
+  const VertexId p = tr_.vertex(next_corner(k)), q = tr_.vertex(prev_corner(k));
+  const Point2 pp = tr_.point(p), pq = tr_.point(q);
+  const double len = distance(pp, pq);
+  const std::uint32_t left = cls_of(k / 3), right = cls_of(tr_.opposite(k) / 3);
+  const bool apex_p = p < apex_.size() && apex_[p] != 0, apex_q = q < apex_.size() && apex_[q] != 0;
+  enum { halves, thirds, shell } how = halves;
+  if (apex_p != apex_q)
+    how = shell;
+  else if (len >= 2 * std::sqrt(3.0) * rep_.h && len <= 4 * rep_.h)
+    how = thirds;
+  const std::size_t count = how == thirds ? 2 : 1;
+  double l = how == thirds ? len / 3 : len / 2;
+  Point2 shell_point{};
+  if (how == shell) {
+    const Segment2 s = apex_p ? Segment2{pp, pq} : Segment2{pq, pp};
+    try {
+      shell_point = split_at_power_of_two(s, shell_exponent(s)).point;
+    } catch (const Error&) {
+      give_up(e, Reason::not_representable);
+      return false;
+    }
+    l = std::min(distance(shell_point, pp), distance(shell_point, pq));
+  }
+  if (!(l >= floor_)) {
+    give_up(e, Reason::edge_floor);
+    return false;
+  }
+  if (added_ + count > opt_.max_steiner || added_ + count < added_) {
+    give_up(e, Reason::steiner_budget);
+    return false;
+  }
+  std::vector<VertexId> made;
+  try {
+    if (how == shell) {
+      made.push_back(tr_.split_at(k, shell_point));
+    } else if (how == halves) {
+      made.push_back(tr_.split(k, 1, 2));
+    } else {
+      const VertexId s1 = tr_.split(k, 1, 3);
+      made.push_back(s1);
+      const CornerId rest = tr_.find_edge(s1, q);
+      if (rest != no_index && tr_.is_constrained(rest)) made.push_back(tr_.split(rest, 1, 2));
+    }
+  } catch (const Error&) {
+    // Too short to split (the point rounds onto a vertex): what was made stays.
+    if (made.empty()) {
+      log_.clear();
+      give_up(e, Reason::not_representable);
+      return false;
+    }
+  }
+  added_ += made.size();
+  rep_.split_vertices += made.size();
+  // Tag: turning counterclockwise around a new vertex s from its edge toward q, the triangles are on
+  // the left of p -> q until the edge toward p, then on the right.
+  for (std::size_t i = 0; i < made.size(); ++i) {
+    const VertexId s = made[i];
+    const VertexId toward_q = i + 1 < made.size() ? made[i + 1] : q;
+    const VertexId toward_p = i > 0 ? made[i - 1] : p;
+    const CornerId c0 = tr_.find_edge(s, toward_q);  // triangle (s, toward_q, y) on the left
+    if (c0 == no_index) continue;
+    CornerId c = next_corner(c0);  // at s
+    bool on_left = true;
+    const CornerId start = c;
+    do {
+      if (tr_.vertex(next_corner(c)) == toward_p) on_left = false;
+      tag(c / 3, on_left ? left : right);
+      c = next_corner(tr_.opposite(next_corner(c)));
+    } while (c != start);
+  }
+  // Anything else written lies next to those (flips away from s cannot happen: every flip makes an
+  // edge at s); tag it from a tagged neighbour across an unconstrained edge, to be safe.
+  for (const TriangleId u : log_) {
+    if (!tr_.is_real(u)) continue;
+    bool at_new = false;
+    for (CornerId c = 3 * u; c < 3 * u + 3; ++c)
+      if (std::find(made.begin(), made.end(), tr_.vertex(c)) != made.end()) at_new = true;
+    if (at_new) continue;
+    for (CornerId c = 3 * u; c < 3 * u + 3; ++c)
+      if (!tr_.is_constrained(c) && cls_of(tr_.opposite(c) / 3) != no_index) {
+        tag(u, cls_of(tr_.opposite(c) / 3));
+        break;
+      }
+  }
+  grade_changed();
+  for (const VertexId s : made) delete_near(s, l);
+  return true;
+}
+
+// Deletes every free vertex closer to s than l that s sees: a search over unconstrained edges
+// that stays within the distance.
+void Refiner::delete_near(VertexId s, double l) {
+  const Point2 ps = tr_.point(s);
+  std::vector<VertexId> todo{s}, found;
+  std::vector<VertexId> seen{s};
+  while (!todo.empty()) {
+    const VertexId u = todo.back();
+    todo.pop_back();
+    const CornerId start = tr_.corner_of(u);
+    if (start == no_index) continue;
+    CornerId c = start;
+    do {
+      const VertexId x = tr_.vertex(next_corner(c));
+      if (x != infinite_vertex && !tr_.is_constrained(prev_corner(c)) &&
+          std::find(seen.begin(), seen.end(), x) == seen.end()) {
+        seen.push_back(x);
+        if (distance(tr_.point(x), ps) < l) {
+          todo.push_back(x);
+          if (tr_.kind(x) == VertexKind::free) found.push_back(x);
+        }
+      }
+      c = next_corner(tr_.opposite(next_corner(c)));
+    } while (c != start);
+  }
+  for (const VertexId v : found) {
+    if (!tr_.is_live(v) || tr_.kind(v) != VertexKind::free) continue;
+    const std::uint32_t cls = cls_of(tr_.corner_of(v) / 3);
+    try {
+      tr_.remove(v);
+    } catch (const Error&) {
+      log_.clear();
+      continue;
+    }
+    ++rep_.deleted;
+    tag_changed(cls);
+    grade_changed();
+  }
+}
+
+void Refiner::finish() {
+  Domain& d = rep_.domain;
+  const std::size_t n = tr_.triangle_slots();
+  d.inside.assign(n, 0);
+  const bool attributes = !domain_.attribute.empty(), areas = !domain_.max_area.empty();
+  if (attributes) d.attribute.assign(n, 0.0);
+  if (areas) d.max_area.assign(n, -1.0);
+  rep_.smallest_angle = rep_.smallest_angle_all = 60.0;
+  for (TriangleId t = 0; t < n; ++t) {
+    const std::uint32_t c = cls_of(t);
+    if (c == no_index || !tr_.is_real(t)) continue;
+    d.inside[t] = 1;
+    ++d.kept;
+    if (attributes) d.attribute[t] = classes_[c].attribute;
+    if (areas) d.max_area[t] = classes_[c].max_area;
+    const auto v = vertices(t);
+    const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &cc = tr_.point(v[2]);
+    const double angle = smallest_angle_degrees(Triangle2{a, b, cc});
+    rep_.smallest_angle_all = std::min(rep_.smallest_angle_all, angle);
+    const bool shape = fails_shape(a, b, cc);
+    const std::optional<std::size_t> corner = shape ? exempt_corner(t) : std::nullopt;
+    if (corner) {
+      const Corner& k = corners_[*corner];
+      rep_.exempt.push_back({t, k.apex, k.degrees, angle});
+      continue;
+    }
+    rep_.smallest_angle = std::min(rep_.smallest_angle, angle);
+    if (shape || fails_size(t, a, b, cc)) {
+      auto sorted = v;
+      std::sort(sorted.begin(), sorted.end());
+      const auto it = given_up_.find(sorted);
+      rep_.unrefined.push_back({t, it != given_up_.end() ? it->second : Reason::steiner_budget, angle});
+    }
+  }
+}
+
+void Refiner::run() {
+  if (!(opt_.min_angle == 0 || (opt_.min_angle >= 1 && opt_.min_angle <= 34)))
+    throw Error("refine: the angle bound must be 0 or from 1 to 34 degrees, not " + std::to_string(opt_.min_angle));
+  if (!(opt_.max_area >= 0) || !(opt_.min_edge >= 0)) throw Error("refine: max_area and min_edge must be >= 0");
+  if (opt_.min_angle > 0) bound_.emplace(opt_.min_angle);
+  classify();
+  struct Recording {
+    Tr& tr;
+    ~Recording() { tr.record_changes(nullptr); }
+  } recording{tr_};
+  tr_.record_changes(&log_);
+  constrain_boundary();
+  log_.clear();
+  find_corners();
+  compute_h();
+  // The default floor: h / 4096, but not below 2^-40 of the mesh's extent (its size, or its
+  // distance from the origin where that is larger): finer edges than that cannot be placed in
+  // doubles with any accuracy (a vertex a few ulps from a segment makes h tiny).
+  double extent = 0.0;
+  {
+    double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
+    for (VertexId v = 0; v < tr_.vertex_count(); ++v) {
+      if (!tr_.is_live(v)) continue;
+      const Point2& p = tr_.point(v);
+      lo_x = std::min(lo_x, p.x);
+      lo_y = std::min(lo_y, p.y);
+      hi_x = std::max(hi_x, p.x);
+      hi_y = std::max(hi_y, p.y);
+    }
+    if (lo_x <= hi_x)
+      extent = std::max({hi_x - lo_x, hi_y - lo_y, std::fabs(lo_x), std::fabs(hi_x), std::fabs(lo_y), std::fabs(hi_y)});
+  }
+  floor_ = opt_.min_edge > 0 ? opt_.min_edge : std::max(rep_.h / 4096, std::ldexp(extent, -40));
+  rep_.min_edge = floor_;
+  for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) grade(t);
+  while (!queue_.empty()) {
+    if (opt_.progress && ++steps_ % 1024 == 0) {
+      // The fraction done is not known in advance: report the share of the queue worked off.
+      const double f = static_cast<double>(added_) / static_cast<double>(added_ + queue_.size() + 1);
+      if (!opt_.progress(f)) throw Cancelled("refine: cancelled by the progress callback");
+    }
+    const Entry e = queue_.top();
+    queue_.pop();
+    if (!current(e)) continue;
+    refine_triangle(e);
+    log_.clear();
+  }
+  finish();
+}
+
+}  // namespace
+
+RefineReport refine(Triangulation& tr, const Domain& domain, const QualityOptions& options) {
+  RefineReport report;
+  Refiner(tr, domain, options, report).run();
+  return report;
+}
+
+}  // namespace gq

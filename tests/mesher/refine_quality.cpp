@@ -1,0 +1,372 @@
+// Refinement (Chew's Algorithm A, gq::refine): the angle bound checked exactly in GMP rationals on
+// every kept triangle (for 30 degrees: the shortest edge at least the circumradius, that is
+// 4 s^2 cross^2 >= a^2 b^2 c^2), exemptions only at input corners under 60 degrees (checked
+// geometrically: the exempt triangle has vertices on both segments of the corner), size bounds
+// (area, size function, regional limits), the budget and the edge floor, off-centers, tiny, huge and
+// far-off coordinates, determinism and cancellation; validate() after every refinement.
+#include <gq/kernel/constructions.hpp>
+#include <gq/mesher/refine.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "mesher_oracle.hpp"
+
+namespace gq::test {
+namespace {
+
+struct Pslg {
+  std::vector<Point2> points;
+  SegmentList segments;
+  std::vector<Point2> holes;
+  std::vector<RegionSeed> regions;
+};
+
+Pslg closed_polygon(std::vector<Point2> pts) {
+  Pslg p;
+  p.points = std::move(pts);
+  for (std::uint32_t i = 0; i < p.points.size(); ++i) p.segments.push_back({i, static_cast<std::uint32_t>((i + 1) % p.points.size())});
+  return p;
+}
+
+Pslg append(Pslg a, const Pslg& b) {
+  const auto off = static_cast<std::uint32_t>(a.points.size());
+  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+  for (const auto& s : b.segments) a.segments.push_back({s[0] + off, s[1] + off});
+  return a;
+}
+
+Pslg transformed(Pslg p, double scale, double dx, double dy) {
+  for (Point2& q : p.points) q = {q.x * scale + dx, q.y * scale + dy};
+  for (Point2& q : p.holes) q = {q.x * scale + dx, q.y * scale + dy};
+  for (RegionSeed& r : p.regions) r.point = {r.point.x * scale + dx, r.point.y * scale + dy};
+  return p;
+}
+
+// The unit square with a square hole.
+Pslg square_with_hole() {
+  Pslg p = append(closed_polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), closed_polygon({{0.4, 0.4}, {0.6, 0.4}, {0.6, 0.6}, {0.4, 0.6}}));
+  p.holes = {{0.5, 0.5}};
+  return p;
+}
+
+// A comb: thin teeth (width 0.02) with narrow gaps.
+Pslg comb() {
+  std::vector<Point2> pts = {{0, 0}, {1, 0}};
+  for (int k = 0; k < 10; ++k) {
+    const double x0 = 1 - 0.1 * k;
+    pts.push_back({x0, 0.5});
+    pts.push_back({x0 - 0.02, 0.5});
+    pts.push_back({x0 - 0.02, 0.1});
+    if (k < 9) pts.push_back({x0 - 0.1, 0.1});
+  }
+  pts.push_back({0, 0.1});
+  return closed_polygon(pts);
+}
+
+// A regular polygon with n vertices (a dense boundary when n is large).
+Pslg regular_polygon(int n, double r) {
+  std::vector<Point2> pts;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * std::numbers::pi * k / n;
+    pts.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  return closed_polygon(pts);
+}
+
+// A five-pointed star (corners of 36 degrees), a thin wedge, and two segments at one degree with a
+// vertex a nanometre from one of them, inside a square.
+Pslg star() {
+  std::vector<Point2> pts;
+  for (int k = 0; k < 10; ++k) {
+    const double r = k % 2 == 0 ? 1 : 0.38, t = std::numbers::pi / 2 + k * std::numbers::pi / 5;
+    pts.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  return closed_polygon(pts);
+}
+Pslg wedge(double degrees) {
+  const double a = degrees * std::numbers::pi / 180;
+  return closed_polygon({{0, 0}, {1, 0}, {std::cos(a), std::sin(a)}});
+}
+Pslg sliver() {
+  Pslg p = closed_polygon({{-1, -1}, {2, -1}, {2, 2}, {-1, 2}});
+  const double a = std::numbers::pi / 180;
+  p.points.push_back({0, 0});
+  p.points.push_back({1.5, 0});
+  p.points.push_back({1.5 * std::cos(a), 1.5 * std::sin(a)});
+  p.points.push_back({0.7, 1e-9});
+  p.segments.push_back({4, 5});
+  p.segments.push_back({4, 6});
+  return p;
+}
+
+// Nested regions with their own area limits: an outer square and an inner one.
+Pslg nested_regions() {
+  Pslg p = append(closed_polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}}), closed_polygon({{1, 1}, {3, 1}, {3, 3}, {1, 3}}));
+  p.regions = {{{0.5, 0.5}, 1.0, 0.5}, {{2, 2}, 2.0, 0.02}};
+  return p;
+}
+
+struct Refined {
+  Triangulation tr;
+  RefineReport report;
+};
+
+Refined mesh(const Pslg& p, const QualityOptions& q, bool convex_hull = false) {
+  Refined r;
+  r.tr = Triangulation::build(p.points, p.segments);
+  DomainOptions d;
+  d.convex_hull = convex_hull;
+  d.holes = p.holes;
+  d.regions = p.regions;
+  const Domain domain = classify_domain(r.tr, d);
+  r.report = refine(r.tr, domain, q);
+  return r;
+}
+
+// Exact: the smallest angle of a b c is at least 30 degrees (shortest edge >= circumradius).
+bool q_at_least_30(const Point2& a, const Point2& b, const Point2& c) {
+  const mpq_class ab = (q(b.x) - q(a.x)) * (q(b.x) - q(a.x)) + (q(b.y) - q(a.y)) * (q(b.y) - q(a.y));
+  const mpq_class bc = (q(c.x) - q(b.x)) * (q(c.x) - q(b.x)) + (q(c.y) - q(b.y)) * (q(c.y) - q(b.y));
+  const mpq_class ca = (q(a.x) - q(c.x)) * (q(a.x) - q(c.x)) + (q(a.y) - q(c.y)) * (q(a.y) - q(c.y));
+  const mpq_class cross = q_area2(a, b, c);
+  const mpq_class s = std::min({ab, bc, ca});
+  return 4 * s * cross * cross >= ab * bc * ca;
+}
+
+// The smallest angle in long double, for the bounds other than 30 degrees.
+long double smallest_angle(const Point2& a, const Point2& b, const Point2& c) {
+  const Point2 p[3] = {a, b, c};
+  long double best = 180;
+  for (int i = 0; i < 3; ++i) {
+    const Point2 &o = p[i], &u = p[(i + 1) % 3], &w = p[(i + 2) % 3];
+    const long double ux = static_cast<long double>(u.x) - o.x, uy = static_cast<long double>(u.y) - o.y;
+    const long double wx = static_cast<long double>(w.x) - o.x, wy = static_cast<long double>(w.y) - o.y;
+    best = std::min(best, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / std::numbers::pi_v<long double>);
+  }
+  return best;
+}
+
+// The kept triangles as point triples.
+std::vector<std::array<Point2, 3>> kept(const Refined& r) {
+  std::vector<std::array<Point2, 3>> out;
+  for (TriangleId t = 0; t < r.tr.triangle_slots(); ++t)
+    if (r.report.domain.is_inside(t))
+      out.push_back({r.tr.point(r.tr.vertex(3 * t)), r.tr.point(r.tr.vertex(3 * t + 1)), r.tr.point(r.tr.vertex(3 * t + 2))});
+  return out;
+}
+
+// The quality rules on the output, independently of the library: every kept triangle at least
+// `degrees`, except exempt ones, and each exempt triangle has a vertex on each of two input
+// segments that meet at the exempt triangle's corner at under 60 degrees (or is the corner).
+void check_quality(const Refined& r, const Pslg& p, double degrees, const std::string& what) {
+  BOOST_TEST_CONTEXT(what) {
+    BOOST_TEST(check_valid(r.tr, what));
+    std::set<TriangleId> exempt;
+    for (const ExemptTriangle& e : r.report.exempt) {
+      exempt.insert(e.triangle);
+      const Point2 apex = r.tr.point(e.corner);
+      // Two input segments through the apex, each with a vertex of the triangle on its chain (the
+      // chains are checked by validate(); a split vertex is the double nearest to its point).
+      std::vector<std::vector<VertexId>> at_apex;
+      for (SegmentId s = 0; s < p.segments.size(); ++s) {
+        const std::vector<VertexId> chain = r.tr.segment_chain(s);
+        if (std::find(chain.begin(), chain.end(), e.corner) != chain.end()) at_apex.push_back(chain);
+      }
+      const std::array<VertexId, 3> v = {r.tr.vertex(3 * e.triangle), r.tr.vertex(3 * e.triangle + 1), r.tr.vertex(3 * e.triangle + 2)};
+      bool found = false;
+      for (std::size_t i = 0; i < at_apex.size() && !found; ++i)
+        for (std::size_t j = 0; j < at_apex.size() && !found; ++j) {
+          if (i == j) continue;
+          int on_i = 0, on_j = 0;
+          for (const VertexId x : v) {
+            if (x == e.corner) continue;
+            on_i += std::find(at_apex[i].begin(), at_apex[i].end(), x) != at_apex[i].end() ? 1 : 0;
+            on_j += std::find(at_apex[j].begin(), at_apex[j].end(), x) != at_apex[j].end() ? 1 : 0;
+          }
+          found = on_i > 0 && on_j > 0;
+        }
+      BOOST_TEST(found, "exempt triangle " << e.triangle << " has no vertex on both segments of corner " << describe(apex));
+      BOOST_TEST(e.corner_degrees < 60.0);
+    }
+    std::size_t below = 0;
+    for (TriangleId t = 0; t < r.tr.triangle_slots(); ++t) {
+      if (!r.report.domain.is_inside(t) || exempt.count(t) != 0) continue;
+      const Point2 a = r.tr.point(r.tr.vertex(3 * t)), b = r.tr.point(r.tr.vertex(3 * t + 1)), c = r.tr.point(r.tr.vertex(3 * t + 2));
+      const bool ok = degrees == 30.0 ? q_at_least_30(a, b, c) : smallest_angle(a, b, c) >= degrees - 1e-9;
+      if (!ok && below++ < 5)
+        BOOST_ERROR("triangle " << describe(a) << " " << describe(b) << " " << describe(c) << " is below " << degrees
+                                << " degrees: " << static_cast<double>(smallest_angle(a, b, c)));
+    }
+    BOOST_TEST(below == 0u);
+    BOOST_TEST(r.report.unrefined.empty());
+    BOOST_TEST(r.report.domain.kept > 0u);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE(refine_quality)
+
+BOOST_AUTO_TEST_CASE(no_triangle_below_30_degrees_without_small_input_corners) {
+  QualityOptions q;
+  const std::vector<std::pair<std::string, Pslg>> inputs = {
+      {"square with a hole", square_with_hole()},
+      {"comb", comb()},
+      {"dense polygon (200 sides)", regular_polygon(200, 1.0)},
+      {"nested regions", nested_regions()},
+  };
+  for (const auto& [name, p] : inputs) {
+    const Refined r = mesh(p, q);
+    check_quality(r, p, 30.0, name);
+    BOOST_TEST(r.report.exempt.empty(), name);
+    BOOST_TEST(r.report.corners.empty(), name);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(tiny_huge_and_far_coordinates) {
+  QualityOptions q;
+  const Pslg base = square_with_hole();
+  for (const auto& [scale, dx, dy] : std::vector<std::tuple<double, double, double>>{
+           {1e-150, 0, 0}, {1e150, 0, 0}, {1, 1e6, -1e6}, {1e-3, 12345.678, 0.5}, {0x1p-1000, 0x1p-1000, 0}}) {
+    const Pslg p = transformed(base, scale, dx, dy);
+    check_quality(mesh(p, q), p, 30.0, "scale " + std::to_string(scale) + " offset " + std::to_string(dx));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(small_input_angles_terminate_and_exempt_only_their_corners) {
+  QualityOptions q;
+  const std::vector<std::pair<std::string, Pslg>> inputs = {
+      {"star (36 degree points)", star()}, {"wedge 10 degrees", wedge(10)}, {"wedge 1 degree", wedge(1)},
+      {"segments at 1 degree, a vertex 1e-9 from one", sliver()}};
+  for (const auto& [name, p] : inputs) {
+    const Refined r = mesh(p, q, name.rfind("segments", 0) == 0);
+    check_quality(r, p, 30.0, name);
+    BOOST_TEST(!r.report.corners.empty(), name);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(other_angle_bounds_and_off_centers) {
+  const Pslg p = append(square_with_hole(), Pslg{});
+  std::size_t plain_count = 0;
+  for (const double degrees : {20.0, 25.0, 30.0, 33.0, 34.0}) {
+    for (const bool off : {false, true}) {
+      QualityOptions q;
+      q.min_angle = degrees;
+      q.off_centers = off;
+      const Refined r = mesh(comb(), q);
+      check_quality(r, comb(), degrees, std::to_string(degrees) + (off ? " off-centers" : ""));
+      if (degrees == 30.0 && !off) plain_count = r.report.domain.kept;
+      if (degrees == 30.0 && off) BOOST_TEST(r.report.domain.kept <= plain_count);
+    }
+  }
+  QualityOptions bad;
+  bad.min_angle = 35;
+  Triangulation tr = Triangulation::build(p.points, p.segments);
+  BOOST_CHECK_THROW(refine(tr, classify_domain(tr, {}), bad), Error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(refine_size_and_budget)
+
+BOOST_AUTO_TEST_CASE(area_bounds_global_and_per_region) {
+  QualityOptions q;
+  q.max_area = 0.01;
+  const Pslg p = square_with_hole();
+  const Refined r = mesh(p, q);
+  check_quality(r, p, 30.0, "max area 0.01");
+  for (const auto& t : kept(r)) BOOST_TEST(q_area2(t[0], t[1], t[2]) <= mpq_class(0.02));
+  // Regions: the outer ring below 0.5, the inner square below 0.02.
+  QualityOptions qr;
+  qr.min_angle = 0;
+  const Pslg n = nested_regions();
+  const Refined rn = mesh(n, qr);
+  BOOST_TEST(check_valid(rn.tr, "nested regions"));
+  std::size_t inner = 0;
+  for (TriangleId t = 0; t < rn.tr.triangle_slots(); ++t) {
+    if (!rn.report.domain.is_inside(t)) continue;
+    const Point2 a = rn.tr.point(rn.tr.vertex(3 * t)), b = rn.tr.point(rn.tr.vertex(3 * t + 1)), c = rn.tr.point(rn.tr.vertex(3 * t + 2));
+    const double attribute = rn.report.domain.attribute[t];
+    BOOST_TEST((attribute == 1.0 || attribute == 2.0));
+    BOOST_TEST(q_area2(a, b, c) <= mpq_class(attribute == 2.0 ? 0.04 : 1.0));
+    if (attribute == 2.0) ++inner;
+  }
+  BOOST_TEST(inner >= 200u);  // 4 / 0.02
+}
+
+BOOST_AUTO_TEST_CASE(size_function_and_user_test) {
+  QualityOptions q;
+  // Finer toward the origin: circumradius at most 0.02 + 0.2 |x|.
+  q.size = [](const Point2& c) { return 0.02 + 0.2 * std::hypot(c.x, c.y); };
+  const Pslg p = regular_polygon(40, 1.0);
+  const Refined r = mesh(p, q);
+  check_quality(r, p, 30.0, "size function");
+  for (const auto& t : kept(r)) {
+    const Approx2 cc = circumcenter(Triangle2{t[0], t[1], t[2]});
+    const double radius = std::hypot(cc.point.x - t[0].x, cc.point.y - t[0].y);
+    BOOST_TEST(radius <= (0.02 + 0.2 * std::hypot(cc.point.x, cc.point.y)) * (1 + 1e-12));
+  }
+  // A user test: no triangle with an edge longer than 0.1.
+  QualityOptions u;
+  u.too_big = [](const Point2& a, const Point2& b, const Point2& c) {
+    return std::max({std::hypot(a.x - b.x, a.y - b.y), std::hypot(b.x - c.x, b.y - c.y), std::hypot(c.x - a.x, c.y - a.y)}) > 0.1;
+  };
+  const Refined ru = mesh(p, u);
+  check_quality(ru, p, 30.0, "user test");
+  for (const auto& t : kept(ru))
+    BOOST_TEST(std::max({std::hypot(t[0].x - t[1].x, t[0].y - t[1].y), std::hypot(t[1].x - t[2].x, t[1].y - t[2].y),
+                         std::hypot(t[2].x - t[0].x, t[2].y - t[0].y)}) <= 0.1);
+}
+
+BOOST_AUTO_TEST_CASE(budget_and_floor_leave_a_valid_cdt_and_say_why) {
+  QualityOptions q;
+  q.max_area = 1e-4;
+  q.max_steiner = 25;
+  const Pslg p = square_with_hole();
+  const Refined r = mesh(p, q);
+  BOOST_TEST(check_valid(r.tr, "budget"));
+  BOOST_TEST(r.report.inserted + r.report.split_vertices <= 25u);
+  BOOST_TEST(!r.report.unrefined.empty());
+  for (const auto& u : r.report.unrefined) BOOST_TEST((u.reason == UnrefinedTriangle::Reason::steiner_budget));
+  // Every input vertex and segment is still there (validate() checks the chains).
+  for (std::size_t i = 0; i < p.points.size(); ++i) BOOST_TEST((r.tr.point(r.tr.input_vertex(i)) == p.points[i]));
+  // -S0: nothing added at all.
+  QualityOptions none;
+  none.max_steiner = 0;
+  const Refined r0 = mesh(p, none);
+  BOOST_TEST(r0.report.inserted + r0.report.split_vertices == 0u);
+  BOOST_TEST(r0.tr.vertex_count() == p.points.size());
+  // A floor above what the bound needs: refinement stops there and reports the floor.
+  QualityOptions f;
+  f.min_edge = 0.3;
+  const Refined rf = mesh(sliver(), f, true);
+  BOOST_TEST(check_valid(rf.tr, "floor"));
+  BOOST_TEST(!rf.report.unrefined.empty());
+  for (const auto& u : rf.report.unrefined) BOOST_TEST((u.reason == UnrefinedTriangle::Reason::edge_floor));
+  // No Steiner points on segments (-Y): nothing split.
+  QualityOptions y;
+  y.split_segments = false;
+  const Refined ry = mesh(comb(), y);
+  BOOST_TEST(check_valid(ry.tr, "no segment splits"));
+  BOOST_TEST(ry.report.split_vertices == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(deterministic_and_cancelable) {
+  QualityOptions q;
+  q.max_area = 0.001;
+  const Refined a = mesh(comb(), q), b = mesh(comb(), q);
+  BOOST_TEST(a.tr.triangles() == b.tr.triangles());
+  BOOST_TEST(a.report.domain.inside == b.report.domain.inside);
+  QualityOptions c = q;
+  c.max_area = 1e-5;
+  int calls = 0;
+  c.progress = [&calls](double) { return ++calls < 2; };
+  Triangulation tr = Triangulation::build(comb().points, comb().segments);
+  const Domain d = classify_domain(tr, {});
+  BOOST_CHECK_THROW(refine(tr, d, c), Cancelled);
+  BOOST_TEST(check_valid(tr, "cancelled"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace
+}  // namespace gq::test
