@@ -7,6 +7,8 @@
 // atomically; on an error the files of this run are removed again.
 #include "triangulate.hpp"
 
+#include "size_function.hpp"
+
 #include <gq/io/files.hpp>
 #include <gq/io/mesh_data.hpp>
 #include <gq/io/triangle_format.hpp>
@@ -65,12 +67,13 @@ struct Switches {
   bool no_boundary_steiner = false;  // -Y
   bool off_centers = false;  // --offcenters
   double min_edge = 0.0;     // --min-edge X
+  std::string size_spec;     // -u SPEC / --size SPEC: a size function (expression or background .node)
   std::string svg, vtk, msh, obj;
   std::string input;
   std::string command_line;
 };
 
-constexpr const char* supported_letters = "pczQVIenABPNEqaSY";
+constexpr const char* supported_letters = "pczQVIenABPNEqaSYu";
 
 bool usage_error(const std::string& message) {
   std::cerr << "gqmesh: " << message << " (see gqmesh --help)\n";
@@ -102,6 +105,8 @@ bool parse(const std::vector<std::string_view>& args, Switches& sw) {
         if (!value(sw.obj)) return false;
       } else if (name == "check") {
         sw.check = true;
+      } else if (name == "size") {
+        if (!value(sw.size_spec)) return false;
       } else if (name == "offcenters") {
         sw.off_centers = true;
       } else if (name == "min-edge") {
@@ -173,6 +178,12 @@ bool parse(const std::vector<std::string_view>& args, Switches& sw) {
             break;
           }
           case 'Y': sw.no_boundary_steiner = true; break;
+          case 'u':
+            // Triangle's -u calls a compiled-in test; here it takes the size function as the next
+            // argument (an expression in x and y, or a background .node with sizes).
+            if (i + 1 >= args.size()) return usage_error("-u needs a size function (an expression in x and y, or FILE.node)");
+            sw.size_spec = std::string(args[++i]);
+            break;
           case 'p': sw.poly = true; break;
           case 'c': sw.convex_hull = true; break;
           case 'z': sw.zero_based = true; break;
@@ -186,7 +197,7 @@ bool parse(const std::vector<std::string_view>& args, Switches& sw) {
           case 'P': sw.no_poly = true; break;
           case 'N': sw.no_node = true; break;
           case 'E': sw.no_ele = true; break;
-          case 'u': case 'r': case 'D': case 'o': case 'v':
+          case 'r': case 'D': case 'o': case 'v':
           case 'g': case 'i': case 'F': case 'l': case 's': case 'C': case 'j': case 'X': case 'O': case 'L':
           case 'w': case 'W': case 'T':
             return usage_error(std::string("switch -") + ch + " is Triangle's but not supported yet; supported: -" +
@@ -359,6 +370,9 @@ std::string triangulate_help() {
          "             number: the .poly's regional limits)    -S<n>  at most n Steiner points\n"
          "    -Y  no Steiner points on segments    --offcenters  Ungor's off-centers (fewer triangles)\n"
          "    --min-edge X  create no edge shorter than X\n"
+         "    -u SPEC, --size SPEC  a size function: no circumradius above SPEC at the circumcenter, SPEC an\n"
+         "             expression in x and y (\"0.01 + 0.1 * hypot(x, y)\") or a background FILE.node whose first\n"
+         "             attribute is the size at each vertex (interpolated linearly)\n"
          "    -z  number from zero        -Q  quiet        -V  statistics       -I  no iteration number\n"
          "    -e  write .edge             -n  write .neigh -A  regional attributes per triangle\n"
          "    -B  no boundary markers     -P  no .poly     -N  no .node         -E  no .ele\n"
@@ -376,6 +390,9 @@ int run_triangulate(const std::vector<std::string_view>& args) {
 #endif
   Switches sw;
   if (!parse(args, sw)) return 2;
+  // The size function first: a bad one is reported before any work.
+  std::function<double(const Point2&)> size_function;
+  if (!sw.size_spec.empty()) size_function = make_size_function(sw.size_spec);
   const auto t_start = std::chrono::steady_clock::now();
   std::string base = sw.input;
   if (ends_with(base, ".poly")) {
@@ -418,7 +435,7 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   // while the triangulation is built; afterwards only the blocks of lines whose marker changed are
   // written again. `mesh` then holds the points from the start (the triangulation reads them).
   io::MeshData mesh;
-  const bool refining = sw.quality || sw.area;
+  const bool refining = sw.quality || sw.area || !sw.size_spec.empty();
   const bool node_ahead = !sw.poly && !refining && !sw.no_node && n_in >= (std::size_t{1} << 16);
   std::optional<io::PendingNodeFile> pending_node;
   std::exception_ptr node_error;
@@ -516,6 +533,7 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     q.split_segments = !sw.no_boundary_steiner;
     q.off_centers = sw.off_centers;
     q.min_edge = sw.min_edge;
+    q.size = size_function;
     const bool refine_bar = !sw.quiet && isatty(2) != 0;
     if (refine_bar)
       q.progress = [](double f) {

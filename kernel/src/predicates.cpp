@@ -70,7 +70,7 @@ StageCounters orient3d("orient3d", {"double filter", "exact (predicates/)"}, Sta
 StageCounters insphere("insphere", {"double filter", "exact (predicates/)"}, StageCounters::FirstStage::inline_filter);
 StageCounters dot_sign("dot_sign", {"double filter", "rational"});
 StageCounters squared_distance("compare_squared_distance", {"double filter", "rational"});
-StageCounters smallest_angle("smallest_angle_below", {"interval", "rational"});
+StageCounters smallest_angle("smallest_angle_below", {"double filter", "interval", "rational"});
 }  // namespace counters
 
 // ---------------------------------------------------------------------------------------------
@@ -237,8 +237,49 @@ Sign angle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2
 
 }  // namespace
 
+namespace {
+
+// The whole test in doubles, with a bound on its rounding error: uncertain unless the shortest edge
+// is shorter than the others by a clear margin (so that it is the one the exact test would take),
+// every square lies well inside the range of doubles, and the value clears its error bound. For
+// the vertex q facing the shortest edge pr: below iff s2 |pq|^2 |qr|^2 - cross^2 > 0.
+UncertainSign angle_filter(const Point2& a, const Point2& b, const Point2& c, double s2) noexcept {
+  const double abx = b.x - a.x, aby = b.y - a.y, bcx = c.x - b.x, bcy = c.y - b.y, cax = a.x - c.x, cay = a.y - c.y;
+  const double lab = abx * abx + aby * aby, lbc = bcx * bcx + bcy * bcy, lca = cax * cax + cay * cay;
+  // Within [2^-450, 2^450] every product below is a normal double (or NaN fails the tests).
+  constexpr double lo = 0x1p-450, hi = 0x1p450;
+  if (!(lab >= lo && lab <= hi && lbc >= lo && lbc <= hi && lca >= lo && lca <= hi)) return UncertainSign::uncertain;
+  double la, lb;  // the two longer edges' squared lengths
+  double shortest, second;
+  if (lab <= lbc && lab <= lca) {
+    shortest = lab, la = lbc, lb = lca, second = std::min(lbc, lca);
+  } else if (lbc <= lca) {
+    shortest = lbc, la = lab, lb = lca, second = std::min(lab, lca);
+  } else {
+    shortest = lca, la = lab, lb = lbc, second = std::min(lab, lbc);
+  }
+  if (!(shortest < second * (1 - 0x1p-30))) return UncertainSign::uncertain;
+  // Twice the signed area, with Shewchuk's orient2d bound on its error.
+  const double t1 = cax * bcy, t2 = cay * bcx;  // (a - c) x (b - c) = -(c - a) x (b - c)... up to sign
+  const double cross = t1 - t2;
+  const double cross_err = 4 * DBL_EPSILON * (std::fabs(t1) + std::fabs(t2));
+  const double product = s2 * la * lb, cross2 = cross * cross;
+  const double value = product - cross2;
+  const double err = 16 * DBL_EPSILON * product + (2 * std::fabs(cross) + cross_err) * cross_err + 4 * DBL_EPSILON * cross2;
+  return sign_beyond(value, err);
+}
+
+}  // namespace
+
 bool smallest_angle_below(const Triangle2& t, const AngleBound& bound) {
   const Point2 &a = t.a, &b = t.b, &c = t.c;
+  {
+    const UncertainSign fast = angle_filter(a, b, c, bound.sin2_upper());
+    if (fast != UncertainSign::uncertain) {
+      counters::smallest_angle.count(0);
+      return fast == UncertainSign::positive;
+    }
+  }
   if (orientation(a, b, c) == Sign::zero) return true;
   // The shortest edge, exactly; the other two edges meet at its opposite vertex q.
   const Sign ab_bc = compare_squared_distance(a, b, b, c);
@@ -253,8 +294,10 @@ bool smallest_angle_below(const Triangle2& t, const AngleBound& bound) {
     p = &c, r = &a, q = &b;
   }
   const double s2 = bound.sin2_upper();
-  const Sign s = filtered(counters::smallest_angle, [&] { return angle_interval(a, b, c, *p, *q, *r, s2); },
-                          [&] { return angle_exact(a, b, c, *p, *q, *r, s2); });
+  // (Stage 0, the double filter, was tried above.)
+  const Sign s = filtered(
+      counters::smallest_angle, [] { return UncertainSign::uncertain; },
+      [&] { return angle_interval(a, b, c, *p, *q, *r, s2); }, [&] { return angle_exact(a, b, c, *p, *q, *r, s2); });
   return s == Sign::positive;
 }
 

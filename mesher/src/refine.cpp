@@ -19,7 +19,6 @@
 #include <cstdint>
 #include <map>
 #include <optional>
-#include <queue>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,12 +39,56 @@ struct RegionClass {
 };
 
 // A failing triangle waiting in the queue: the slot with its vertices when it was graded (stale
-// when the slot holds other vertices now), keyed by the circumradius.
+// when the slot holds other vertices now), and its circumradius.
 struct Entry {
   double key;
   TriangleId t;
   std::array<VertexId, 3> v;
-  bool operator<(const Entry& o) const { return key < o.key || (key == o.key && v > o.v); }
+};
+
+// The queue: largest circumcircle first, to within a factor 2^(1/8). A bucket per eighth of an
+// octave of circumradius, first in first out within a bucket (triangles made one after the other
+// lie next to each other, so the walks stay short), the largest bucket first. A
+// binary heap would order exactly and cost a cache miss per level; the paper asks only that larger
+// triangles go first, for the look of the mesh.
+class BucketQueue {
+ public:
+  void push(const Entry& e) {
+    const std::size_t b = bucket(e.key);
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    buckets_[b].items.push_back(e);
+    if (size_ == 0 || b > top_) top_ = b;
+    ++size_;
+  }
+  bool empty() const noexcept { return size_ == 0; }
+  std::size_t size() const noexcept { return size_; }
+  Entry pop() {
+    while (buckets_[top_].head == buckets_[top_].items.size()) --top_;
+    Bucket& q = buckets_[top_];
+    const Entry e = q.items[q.head++];
+    if (q.head == q.items.size()) {
+      q.items.clear();
+      q.head = 0;
+    }
+    --size_;
+    return e;
+  }
+
+ private:
+  struct Bucket {
+    std::vector<Entry> items;
+    std::size_t head = 0;
+  };
+  static std::size_t bucket(double r) {
+    if (!(r > 0)) return 0;
+    if (!std::isfinite(r)) return 8 * 2200;
+    int e = 0;
+    const double m = std::frexp(r, &e);  // r = m 2^e, m in [0.5, 1)
+    const auto eighth = static_cast<int>((m - 0.5) * 16);  // 0..7 (linear within the octave)
+    return static_cast<std::size_t>(8 * (e + 1100) + std::clamp(eighth, 0, 7));
+  }
+  std::vector<Bucket> buckets_;
+  std::size_t top_ = 0, size_ = 0;
 };
 
 // A protected corner: two segments meeting at input vertex `apex` at under 60 degrees.
@@ -61,6 +104,17 @@ struct Corner {
 Point2 circumcenter_plain(const Point2& a, const Point2& b, const Point2& c, double& r) {
   double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
   const double m = std::max({std::fabs(bx), std::fabs(by), std::fabs(cx), std::fabs(cy)});
+  if (m > 0x1p-400 && m < 0x1p400) {  // no scaling needed
+    const double d = 2.0 * (bx * cy - by * cx);
+    const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    const double ux = (cy * b2 - by * c2) / d, uy = (bx * c2 - cx * b2) / d;
+    if (!std::isfinite(ux) || !std::isfinite(uy)) {
+      r = INFINITY;
+      return a;
+    }
+    r = std::sqrt(ux * ux + uy * uy);
+    return {a.x + ux, a.y + uy};
+  }
   const int e = m > 0 && std::isfinite(m) ? std::ilogb(m) : 0;
   bx = std::ldexp(bx, -e);
   by = std::ldexp(by, -e);
@@ -140,7 +194,7 @@ class Refiner {
   std::vector<RegionClass> classes_;
   std::vector<std::uint32_t> cls_;  // per slot: region class, or no_index (not kept)
   std::vector<TriangleId> log_;
-  std::priority_queue<Entry> queue_;
+  BucketQueue queue_;
   std::vector<Corner> corners_;
   std::vector<std::uint8_t> apex_;  // per vertex: a protected corner
   std::map<std::array<VertexId, 3>, Reason> given_up_;  // sorted vertex triples
@@ -359,14 +413,25 @@ void Refiner::give_up(const Entry& e, Reason why) {
 void Refiner::refine_triangle(const Entry& e) {
   const Point2 &a = tr_.point(e.v[0]), &b = tr_.point(e.v[1]), &c = tr_.point(e.v[2]);
   const Triangle2 tri{a, b, c};
+  // The point to insert: any point near the circumcenter serves (Chew, section 5), so doubles do,
+  // unless the triangle is so flat that they lose the center; then the kernel's construction.
   Point2 target;
-  try {
-    target = opt_.off_centers && bound_ ? off_center(tri, *bound_).point : circumcenter(tri).point;
-  } catch (const Error&) {
-    give_up(e, Reason::not_representable);
-    return;
+  double rr = 0;
+  const Point2 plain = circumcenter_plain(a, b, c, rr);
+  const double lengths[3] = {distance(b, c), distance(c, a), distance(a, b)};  // facing a, b, c
+  const std::uint32_t far = lengths[0] >= lengths[1] && lengths[0] >= lengths[2] ? 0 : lengths[1] >= lengths[2] ? 1 : 2;
+  const bool use_plain = !(opt_.off_centers && bound_) && std::isfinite(rr) && rr < 1e6 * lengths[far];
+  if (use_plain) {
+    target = plain;
+  } else {
+    try {
+      target = opt_.off_centers && bound_ ? off_center(tri, *bound_).point : circumcenter(tri).point;
+    } catch (const Error&) {
+      give_up(e, Reason::not_representable);
+      return;
+    }
   }
-  const double r = distance(target, a);
+  const double r = use_plain ? rr : distance(target, a);
   if (!(r >= floor_)) {
     give_up(e, Reason::edge_floor);
     return;
@@ -374,13 +439,21 @@ void Refiner::refine_triangle(const Entry& e) {
   // Travel from a vertex whose wedge holds the target strictly, so that the sight line starts into
   // the triangle (from a vertex on a segment it could otherwise leave on the segment's other side
   // without crossing it). The vertex facing the longest edge always qualifies for a circumcenter.
-  VertexId source = e.v[0];
-  for (std::uint32_t i = 0; i < 3; ++i) {
+  VertexId source = use_plain ? e.v[far] : no_index;
+  for (std::uint32_t i = 0; i < 3 && source == no_index; ++i) {
     const Point2 &pi = tr_.point(e.v[i]), &pj = tr_.point(e.v[(i + 1) % 3]), &pk = tr_.point(e.v[(i + 2) % 3]);
-    if (orientation(pi, pj, target) == Sign::positive && orientation(pi, target, pk) == Sign::positive) {
-      source = e.v[i];
-      break;
+    if (orientation(pi, pj, target) == Sign::positive && orientation(pi, target, pk) == Sign::positive) source = e.v[i];
+  }
+  if (source == no_index) {
+    // No vertex sees the point through the triangle (an off-center behind a vertex, or a center on
+    // an edge's line): the circumcenter instead, which the vertex facing the longest edge sees.
+    try {
+      target = circumcenter(tri).point;
+    } catch (const Error&) {
+      give_up(e, Reason::not_representable);
+      return;
     }
+    source = e.v[far];
   }
   const TravelResult path = tr_.travel(source, target);
   CornerId blocked = no_index;
@@ -390,18 +463,12 @@ void Refiner::refine_triangle(const Entry& e) {
       give_up(e, Reason::not_representable);
       return;
     }
-    // The target on a constrained edge of its triangle: that edge blocks it.
-    int zeros = 0;
-    for (CornerId k = 3 * t; k < 3 * t + 3; ++k) {
-      const Sign s = orientation(tr_.point(tr_.vertex(next_corner(k))), tr_.point(tr_.vertex(prev_corner(k))), target);
-      if (s != Sign::zero) continue;
-      ++zeros;
-      if (tr_.is_constrained(k)) blocked = k;
-    }
-    if (zeros >= 2) {  // the target is a vertex
-      give_up(e, Reason::not_representable);
-      return;
-    }
+    // The target on a constrained edge of its triangle: that edge blocks it. (A target equal to a
+    // vertex is found by the insertion, which then adds nothing.)
+    for (CornerId k = 3 * t; k < 3 * t + 3; ++k)
+      if (tr_.is_constrained(k) &&
+          orientation(tr_.point(tr_.vertex(next_corner(k))), tr_.point(tr_.vertex(prev_corner(k))), target) == Sign::zero)
+        blocked = k;
     if (blocked == no_index) {
       if (added_ >= opt_.max_steiner) {
         give_up(e, Reason::steiner_budget);
@@ -409,7 +476,7 @@ void Refiner::refine_triangle(const Entry& e) {
       }
       const std::uint32_t cls = cls_of(t);
       const std::size_t before = tr_.vertex_count();
-      tr_.insert(target, VertexKind::free);
+      tr_.insert(target, t, VertexKind::free);
       if (tr_.vertex_count() == before) {
         log_.clear();
         give_up(e, Reason::not_representable);
@@ -419,6 +486,9 @@ void Refiner::refine_triangle(const Entry& e) {
       ++rep_.inserted;
       tag_changed(cls);
       grade_changed();
+      // Still there: the point went in but not into the triangle's circumcircle (a center rounded
+      // far off, for a triangle with an edge of a few ulps). Trying again would add the same point.
+      if (current(e)) give_up(e, Reason::not_representable);
       return;
     }
   } else {
@@ -493,8 +563,12 @@ bool Refiner::split_edge(CornerId k, const Entry& e) {
   }
   added_ += made.size();
   rep_.split_vertices += made.size();
-  // Tag: turning counterclockwise around a new vertex s from its edge toward q, the triangles are on
-  // the left of p -> q until the edge toward p, then on the right.
+  // Tag. Turning counterclockwise around a new vertex s from its edge toward q, the triangles are on
+  // the left of p -> q until the edge toward p, then on the right. A split point off the edge's
+  // line (a rounded one) also re-triangulates next to the old edge, away from s: those triangles
+  // take the region of a neighbour across an unconstrained edge, from the tagged ones outward.
+  constexpr std::uint32_t pending = 0xfffffffdu;
+  for (const TriangleId u : log_) tag(u, pending);
   for (std::size_t i = 0; i < made.size(); ++i) {
     const VertexId s = made[i];
     const VertexId toward_q = i + 1 < made.size() ? made[i + 1] : q;
@@ -510,20 +584,22 @@ bool Refiner::split_edge(CornerId k, const Entry& e) {
       c = next_corner(tr_.opposite(next_corner(c)));
     } while (c != start);
   }
-  // Anything else written lies next to those (flips away from s cannot happen: every flip makes an
-  // edge at s); tag it from a tagged neighbour across an unconstrained edge, to be safe.
-  for (const TriangleId u : log_) {
-    if (!tr_.is_real(u)) continue;
-    bool at_new = false;
-    for (CornerId c = 3 * u; c < 3 * u + 3; ++c)
-      if (std::find(made.begin(), made.end(), tr_.vertex(c)) != made.end()) at_new = true;
-    if (at_new) continue;
-    for (CornerId c = 3 * u; c < 3 * u + 3; ++c)
-      if (!tr_.is_constrained(c) && cls_of(tr_.opposite(c) / 3) != no_index) {
-        tag(u, cls_of(tr_.opposite(c) / 3));
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (const TriangleId u : log_) {
+      if (cls_of(u) != pending) continue;
+      for (CornerId c = 3 * u; c < 3 * u + 3; ++c) {
+        if (tr_.is_constrained(c)) continue;
+        const std::uint32_t other = cls_of(tr_.opposite(c) / 3);
+        if (other == pending) continue;
+        tag(u, other);
+        progress = true;
         break;
       }
+    }
   }
+  for (const TriangleId u : log_)
+    if (cls_of(u) == pending) tag(u, no_index);  // (not seen: enclosed by constrained edges and new)
   grade_changed();
   for (const VertexId s : made) delete_near(s, l);
   return true;
@@ -646,8 +722,7 @@ void Refiner::run() {
       const double f = static_cast<double>(added_) / static_cast<double>(added_ + queue_.size() + 1);
       if (!opt_.progress(f)) throw Cancelled("refine: cancelled by the progress callback");
     }
-    const Entry e = queue_.top();
-    queue_.pop();
+    const Entry e = queue_.pop();
     if (!current(e)) continue;
     refine_triangle(e);
     log_.clear();

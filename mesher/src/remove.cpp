@@ -148,6 +148,7 @@ VertexId Triangulation::split_at(CornerId c, const Point2& p) {
   if ((!Impl::ref(*this, a).is_exact() && p == points_[a]) || (!Impl::ref(*this, b).is_exact() && p == points_[b]))
     throw Error("split: the split point coincides with an endpoint (the edge is too short to split)");
   const std::vector<SegmentId> segs = labels_[edge_label_[c]];
+  hint_ = c;  // point location starts at the edge (the split point lies next to it)
   // A split point that is a vertex already (an edge of an ulp or so, between crossing vertices):
   // refused like one that is an endpoint.
   if (Impl::locate(*this, p, hint_, walk_rng_).kind == Location::on_vertex)

@@ -705,6 +705,11 @@ VertexId Impl::insert_point(Tr& tr, const Point2& p, VertexKind kind, bool* crea
 
 VertexId Triangulation::insert(const Point2& p, VertexKind kind) { return Impl::insert_point(*this, p, kind); }
 
+VertexId Triangulation::insert(const Point2& p, TriangleId near, VertexKind kind) {
+  if (near < triangle_slots() && !is_free_slot(near)) hint_ = 3 * near;
+  return Impl::insert_point(*this, p, kind);
+}
+
 void Triangulation::insert(std::span<const Point2> points, std::span<VertexId> out, VertexKind kind,
                            const Budget& budget) {
   if (!out.empty() && out.size() != points.size())

@@ -214,6 +214,53 @@ BOOST_AUTO_TEST_CASE(thirty_degrees_is_shortest_edge_below_circumradius) {
   BOOST_TEST(above > 1000);
 }
 
+// Every bound, against the same test evaluated in rationals with the bound's own sin^2 (so the
+// answer must be identical, not just safe): random, near-isosceles (the two shortest edges within
+// a few ulps of each other, where a double filter could pick the wrong shortest edge), near the
+// bound (an apex angle of theta, nudged), nearly degenerate and exactly degenerate triangles, at
+// ordinary and extreme scales.
+BOOST_AUTO_TEST_CASE(every_bound_matches_the_rational_test_exactly) {
+  Rng rng(23);
+  auto qd = [](double v) { return mpq_class(v); };
+  for (const double deg : {20.0, 20.7, 25.0, 30.0, 33.0, 34.0, 45.0, 60.0}) {
+    const gq::AngleBound bound(deg);
+    const mpq_class s2 = qd(bound.sin2_upper());
+    const double th = deg * 3.14159265358979323846 / 180.0;
+    for (int i = 0; i < 6000; ++i) {
+      gq::Triangle2 t{pick(rng, i % 5), pick(rng, i % 5), pick(rng, i % 5)};
+      const int kind = i % 6;
+      if (kind == 1 || kind == 2) {  // apex angle theta at a (kind 2: isosceles), nudged
+        const double r1 = 0.5 + rng.unit(), r2 = kind == 2 ? r1 : 0.5 + rng.unit();
+        t.b = {rng.nudge(t.a.x + r1), t.a.y};
+        t.c = {rng.nudge(t.a.x + r2 * std::cos(th)), rng.nudge(t.a.y + r2 * std::sin(th))};
+      } else if (kind == 3) {  // nearly degenerate: c near the line ab
+        const double f = rng.unit();
+        t.c = {rng.nudge(t.a.x + f * (t.b.x - t.a.x)), rng.nudge(t.a.y + f * (t.b.y - t.a.y))};
+      } else if (kind == 4) {  // exactly degenerate
+        t.c = {2 * t.b.x - t.a.x, 2 * t.b.y - t.a.y};
+        if (!std::isfinite(t.c.x) || !std::isfinite(t.c.y)) t.c = t.b;
+      }
+      if (i % 7 == 0) {  // an extreme scale
+        const double sc = std::ldexp(1.0, static_cast<int>(rng.integer(-600, 600)));
+        t = {{t.a.x * sc, t.a.y * sc}, {t.b.x * sc, t.b.y * sc}, {t.c.x * sc, t.c.y * sc}};
+        if (!std::isfinite(t.a.x + t.a.y + t.b.x + t.b.y + t.c.x + t.c.y)) continue;
+      }
+      const mpq_class ax = qd(t.a.x), ay = qd(t.a.y), bx = qd(t.b.x), by = qd(t.b.y), cx = qd(t.c.x), cy = qd(t.c.y);
+      const mpq_class lab = (bx - ax) * (bx - ax) + (by - ay) * (by - ay), lbc = (cx - bx) * (cx - bx) + (cy - by) * (cy - by),
+                      lca = (ax - cx) * (ax - cx) + (ay - cy) * (ay - cy);
+      const mpq_class cross = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+      // The two edges at the vertex facing the shortest one (equal shortest edges face equal angles).
+      mpq_class la = lbc, lb = lca;
+      if (lbc <= lab && lbc <= lca) la = lab, lb = lca;
+      else if (lca <= lab && lca <= lbc) la = lab, lb = lbc;
+      const bool expect = cross == 0 || s2 * la * lb - cross * cross > 0;
+      BOOST_REQUIRE_MESSAGE(gq::smallest_angle_below(t, bound) == expect,
+                            "bound " << deg << ", case " << i << ": " << std::hexfloat << t.a.x << " " << t.a.y << " "
+                                     << t.b.x << " " << t.b.y << " " << t.c.x << " " << t.c.y);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(other_bounds_never_call_a_bad_triangle_good) {
   // For theta != 30, 60: if the test says "not below" then the smallest angle really is >= theta,
   // checked with sin^2 computed to high precision by a rational lower bound of sin^2(theta).

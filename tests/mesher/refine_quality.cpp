@@ -20,16 +20,29 @@ struct Pslg {
   SegmentList segments;
   std::vector<Point2> holes;
   std::vector<RegionSeed> regions;
+  double area = 0.0;  // of the domain (0: not known)
 };
+
+double shoelace(const std::vector<Point2>& pts) {
+  long double a = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Point2 &u = pts[i], &w = pts[(i + 1) % pts.size()];
+    a += static_cast<long double>(u.x) * w.y - static_cast<long double>(w.x) * u.y;
+  }
+  return static_cast<double>(std::fabs(a) / 2);
+}
 
 Pslg closed_polygon(std::vector<Point2> pts) {
   Pslg p;
+  p.area = shoelace(pts);
   p.points = std::move(pts);
   for (std::uint32_t i = 0; i < p.points.size(); ++i) p.segments.push_back({i, static_cast<std::uint32_t>((i + 1) % p.points.size())});
   return p;
 }
 
-Pslg append(Pslg a, const Pslg& b) {
+// b inside a, as a hole when `hole` (the area is a's less b's) or as a region.
+Pslg append(Pslg a, const Pslg& b, bool hole = false) {
+  a.area = hole ? a.area - b.area : a.area;
   const auto off = static_cast<std::uint32_t>(a.points.size());
   a.points.insert(a.points.end(), b.points.begin(), b.points.end());
   for (const auto& s : b.segments) a.segments.push_back({s[0] + off, s[1] + off});
@@ -37,6 +50,7 @@ Pslg append(Pslg a, const Pslg& b) {
 }
 
 Pslg transformed(Pslg p, double scale, double dx, double dy) {
+  p.area *= scale * scale;
   for (Point2& q : p.points) q = {q.x * scale + dx, q.y * scale + dy};
   for (Point2& q : p.holes) q = {q.x * scale + dx, q.y * scale + dy};
   for (RegionSeed& r : p.regions) r.point = {r.point.x * scale + dx, r.point.y * scale + dy};
@@ -45,7 +59,8 @@ Pslg transformed(Pslg p, double scale, double dx, double dy) {
 
 // The unit square with a square hole.
 Pslg square_with_hole() {
-  Pslg p = append(closed_polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), closed_polygon({{0.4, 0.4}, {0.6, 0.4}, {0.6, 0.6}, {0.4, 0.6}}));
+  Pslg p = append(closed_polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), closed_polygon({{0.4, 0.4}, {0.6, 0.4}, {0.6, 0.6}, {0.4, 0.6}}),
+                  true);
   p.holes = {{0.5, 0.5}};
   return p;
 }
@@ -97,6 +112,7 @@ Pslg sliver() {
   p.points.push_back({0.7, 1e-9});
   p.segments.push_back({4, 5});
   p.segments.push_back({4, 6});
+  p.area = 9.0;  // meshed with the convex hull
   return p;
 }
 
@@ -201,6 +217,17 @@ void check_quality(const Refined& r, const Pslg& p, double degrees, const std::s
     BOOST_TEST(below == 0u);
     BOOST_TEST(r.report.unrefined.empty());
     BOOST_TEST(r.report.domain.kept > 0u);
+    // The kept triangles cover the domain: their area (exact) is the domain's (split points are
+    // doubles near the segments, hence the tolerance).
+    if (p.area > 0) {
+      mpq_class area2 = 0;
+      for (const auto& t : kept(r)) area2 += q_area2(t[0], t[1], t[2]);
+      const double area = area2.get_d() / 2;
+      double m = 0;
+      for (const Point2& v : p.points) m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
+      const double tolerance = 1e-12 * p.area + 1e4 * ulp(m) * std::sqrt(p.area);
+      BOOST_TEST(std::fabs(area - p.area) <= tolerance, "kept area " << area << ", domain area " << p.area);
+    }
   }
 }
 

@@ -70,12 +70,13 @@ gq_cli_test(cli_predicates_rejects_a_missing_file EXIT 1 ARGS predicates ${CMAKE
             STDERR "no-such-file[.]txt")
 
 # The reader and the sign functions of `gqmesh predicates`, linked from the tool's own source.
-add_executable(test_tools test_predicate_cases.cpp ${PROJECT_SOURCE_DIR}/tools/predicate_cases.cpp)
+add_executable(test_tools test_predicate_cases.cpp test_size_function.cpp ${PROJECT_SOURCE_DIR}/tools/predicate_cases.cpp
+               ${PROJECT_SOURCE_DIR}/tools/size_function.cpp)
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools ${CMAKE_CURRENT_SOURCE_DIR}/../predicates)
-target_link_libraries(test_tools PRIVATE gq::kernel gq_test_support Boost::unit_test_framework)
+target_link_libraries(test_tools PRIVATE gq::mesher gq::io gq_test_support Boost::unit_test_framework)
 target_compile_definitions(test_tools PRIVATE BOOST_TEST_DYN_LINK GQ_HARD_CASES_FILE="${hard_cases}")
 gq_target_options(test_tools)
-foreach(suite hard_cases_file predicate_case_reader case_signs)
+foreach(suite hard_cases_file predicate_case_reader case_signs size_functions)
   add_test(NAME tools.${suite} COMMAND test_tools --run_test=${suite} --log_level=message)
   set_tests_properties(tools.${suite} PROPERTIES LABELS "unit;tools" TIMEOUT 300)
 endforeach()
@@ -186,6 +187,11 @@ gq_mesh_test(mesh_quality_with_crossings EXIT 0 INPUTS crossing.poly ARGS -pq -Q
              EXPECT crossing.1.ele VERIFY crossing.1)
 gq_mesh_test(mesh_quality_budget_warns EXIT 0 INPUTS square_with_hole.poly ARGS -pqa0.0001S10 -Q square_with_hole.poly
              EXPECT square_with_hole.1.ele STDERR "left below the bounds [(][0-9]+ by the Steiner point budget")
+gq_mesh_test(mesh_quality_with_a_size_expression EXIT 0 INPUTS square_with_hole.poly
+             ARGS -pq -Q --check -u "0.05 + 0.1 * hypot(x - 2, y - 2)" square_with_hole.poly
+             EXPECT square_with_hole.1.ele VERIFY square_with_hole.1 VERIFY_OPTIONS --min-angle 30)
+gq_mesh_test(mesh_quality_rejects_a_bad_size_expression EXIT 1 INPUTS square_with_hole.poly
+             ARGS -pq -u "0.05 + (x" square_with_hole.poly STDERR "position" ABSENT square_with_hole.1.node)
 gq_mesh_test(mesh_quality_rejects_a_bad_angle EXIT 2 INPUTS square_with_hole.poly ARGS -pq40 square_with_hole.poly
              STDERR "-q takes an angle" ABSENT square_with_hole.1.node)
 

@@ -149,6 +149,9 @@ class Triangulation {
   /// the interior of a constrained edge splits that edge (both halves keep its segments). Throws
   /// gq::InputError for a non-finite p.
   VertexId insert(const Point2& p, VertexKind kind = VertexKind::input);
+  /// The same, with point location starting at triangle `near` (one at or close to p, such as the
+  /// one travel() reached), so that no walk crosses the mesh. Any slot is accepted.
+  VertexId insert(const Point2& p, TriangleId near, VertexKind kind);
 
   /// Inserts many points in a spatial order; out[i] receives the vertex of points[i] when out is
   /// not empty (same size as points).
