@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <unordered_map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -198,6 +199,22 @@ class Refiner {
   std::vector<Corner> corners_;
   std::vector<std::uint8_t> apex_;  // per vertex: a protected corner
   std::map<std::array<VertexId, 3>, Reason> given_up_;  // sorted vertex triples
+  // Curved boundaries: per segment id the curve (no_index: straight), per vertex its parameter on
+  // the curve it was placed on (vertices on a curved segment's chain).
+  // A vertex can have two parameters on one curve (the seam of a closed curve: 0 and 2 pi), so an
+  // edge takes, for each end, the parameter within its segment's range.
+  std::vector<std::uint32_t> segment_curve_;
+  std::vector<std::array<double, 2>> segment_range_;  // per segment id: t_begin, t_end
+  std::unordered_multimap<VertexId, std::pair<std::uint32_t, double>> parameter_;
+  std::optional<double> parameter_in(VertexId v, std::uint32_t curve, const std::array<double, 2>& range) const {
+    const double lo = std::min(range[0], range[1]), hi = std::max(range[0], range[1]);
+    const double slack = 1e-12 * (hi - lo);
+    const auto [b, e] = parameter_.equal_range(v);
+    for (auto it = b; it != e; ++it)
+      if (it->second.first == curve && it->second.second >= lo - slack && it->second.second <= hi + slack)
+        return it->second.second;
+    return std::nullopt;
+  }
   double floor_ = 0.0;
   std::size_t added_ = 0;  // vertices added (inserted + split)
   std::size_t steps_ = 0;
@@ -515,14 +532,35 @@ bool Refiner::split_edge(CornerId k, const Entry& e) {
   const double len = distance(pp, pq);
   const std::uint32_t left = cls_of(k / 3), right = cls_of(tr_.opposite(k) / 3);
   const bool apex_p = p < apex_.size() && apex_[p] != 0, apex_q = q < apex_.size() && apex_[q] != 0;
-  enum { halves, thirds, shell } how = halves;
-  if (apex_p != apex_q)
+  enum { halves, thirds, shell, curved } how = halves;
+  // A piece of a curve: its point at the mean parameter, when both ends' parameters are known.
+  Point2 curve_point{};
+  double curve_t = 0;
+  std::uint32_t curve = no_index;
+  if (!segment_curve_.empty()) {
+    for (const SegmentId sg : tr_.segments_of(k)) {
+      if (sg >= segment_curve_.size() || segment_curve_[sg] == no_index) continue;
+      const std::optional<double> tp = parameter_in(p, segment_curve_[sg], segment_range_[sg]),
+                                  tq = parameter_in(q, segment_curve_[sg], segment_range_[sg]);
+      if (!tp || !tq) continue;
+      curve = segment_curve_[sg];
+      curve_t = 0.5 * (*tp + *tq);
+      curve_point = opt_.curves[curve].point(curve_t);
+      const Point2 mid{0.5 * (pp.x + pq.x), 0.5 * (pp.y + pq.y)};
+      if (is_finite(curve_point) && distance(curve_point, mid) < 0.5 * len) how = curved;
+      break;
+    }
+  }
+  if (how == curved) {
+    // (the curve's point, below)
+  } else if (apex_p != apex_q)
     how = shell;
   else if (len >= 2 * std::sqrt(3.0) * rep_.h && len <= 4 * rep_.h)
     how = thirds;
   const std::size_t count = how == thirds ? 2 : 1;
   double l = how == thirds ? len / 3 : len / 2;
   Point2 shell_point{};
+  if (how == curved) l = std::min(distance(curve_point, pp), distance(curve_point, pq));
   if (how == shell) {
     const Segment2 s = apex_p ? Segment2{pp, pq} : Segment2{pq, pp};
     try {
@@ -543,7 +581,10 @@ bool Refiner::split_edge(CornerId k, const Entry& e) {
   }
   std::vector<VertexId> made;
   try {
-    if (how == shell) {
+    if (how == curved) {
+      made.push_back(tr_.split_at(k, curve_point));
+      parameter_.emplace(made.back(), std::make_pair(curve, curve_t));
+    } else if (how == shell) {
       made.push_back(tr_.split_at(k, shell_point));
     } else if (how == halves) {
       made.push_back(tr_.split(k, 1, 2));
@@ -696,6 +737,22 @@ void Refiner::run() {
   log_.clear();
   find_corners();
   compute_h();
+  for (const CurvedSegment& c : opt_.curved_segments) {
+    if (c.curve >= opt_.curves.size() || !opt_.curves[c.curve].point)
+      throw Error("refine: curved segment " + std::to_string(c.segment) + " names curve " + std::to_string(c.curve) +
+                  ", which is not given");
+    const std::vector<VertexId> chain = tr_.segment_chain(c.segment);
+    if (chain.size() < 2) continue;  // dropped (zero length) or not inserted
+    if (segment_curve_.size() <= c.segment) {
+      segment_curve_.resize(c.segment + 1, no_index);
+      segment_range_.resize(c.segment + 1);
+    }
+    segment_curve_[c.segment] = static_cast<std::uint32_t>(c.curve);
+    segment_range_[c.segment] = {c.t_begin, c.t_end};
+    const auto curve = static_cast<std::uint32_t>(c.curve);
+    parameter_.emplace(chain.front(), std::make_pair(curve, c.t_begin));
+    parameter_.emplace(chain.back(), std::make_pair(curve, c.t_end));
+  }
   // The default floor: h / 4096, but not below 2^-40 of the mesh's extent (its size, or its
   // distance from the origin where that is larger): finer edges than that cannot be placed in
   // doubles with any accuracy (a vertex a few ulps from a segment makes h tiny).
@@ -731,6 +788,28 @@ void Refiner::run() {
 }
 
 }  // namespace
+
+Curve circular_arc(const Point2& center, double radius) {
+  return {[center, radius](double t) { return Point2{center.x + radius * std::cos(t), center.y + radius * std::sin(t)}; }};
+}
+
+void add_curve(std::vector<Point2>& points, std::vector<std::array<std::uint32_t, 2>>& segments,
+               std::vector<CurvedSegment>& curved, std::size_t curve_index, const Curve& curve, double t0, double t1,
+               std::size_t n, bool closed) {
+  if (n < (closed ? 3u : 1u)) throw Error("add_curve: too few pieces");
+  const auto first = static_cast<std::uint32_t>(points.size());
+  const std::size_t count = closed ? n : n + 1;
+  for (std::size_t i = 0; i < count; ++i)
+    points.push_back(curve.point(t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(n)));
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto a = static_cast<std::uint32_t>(first + i);
+    const auto b = static_cast<std::uint32_t>(closed && i + 1 == n ? first : first + i + 1);
+    curved.push_back({static_cast<SegmentId>(segments.size()), curve_index,
+                      t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(n),
+                      t0 + (t1 - t0) * static_cast<double>(i + 1) / static_cast<double>(n)});
+    segments.push_back({a, b});
+  }
+}
 
 RefineReport refine(Triangulation& tr, const Domain& domain, const QualityOptions& options) {
   RefineReport report;

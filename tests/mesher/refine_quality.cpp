@@ -291,6 +291,51 @@ BOOST_AUTO_TEST_CASE(other_angle_bounds_and_off_centers) {
   BOOST_CHECK_THROW(refine(tr, classify_domain(tr, {}), bad), Error);
 }
 
+// Curved boundaries: a disk with a round hole, each circle given as a few segments that stand for
+// arcs. Refined, every vertex of the boundary chains lies on its circle (to rounding), the kept
+// area approaches the annulus's (the polygons' area is far off), and the quality rules hold.
+BOOST_AUTO_TEST_CASE(curved_boundaries_follow_their_curves) {
+  Pslg p;
+  QualityOptions q;
+  q.max_area = 0.002;
+  q.curves = {circular_arc({0, 0}, 1.0), circular_arc({0.1, 0}, 0.3)};
+  add_curve(p.points, p.segments, q.curved_segments, 0, q.curves[0], 0.0, 2 * std::numbers::pi, 8, true);
+  const std::size_t outer = p.segments.size();
+  add_curve(p.points, p.segments, q.curved_segments, 1, q.curves[1], 0.0, 2 * std::numbers::pi, 6, true);
+  p.holes = {{0.1, 0}};
+  Triangulation tr = Triangulation::build(p.points, p.segments);
+  DomainOptions d;
+  d.holes = p.holes;
+  const Domain domain = classify_domain(tr, d);
+  const RefineReport rep = refine(tr, domain, q);
+  Refined r{std::move(tr), rep};
+  p.area = 0;  // checked below, with the curves' tolerance
+  check_quality(r, p, 30.0, "disk with a round hole");
+  std::size_t on_curve = 0;
+  for (SegmentId s = 0; s < p.segments.size(); ++s) {
+    const bool is_outer = s < outer;
+    const Point2 c = is_outer ? Point2{0, 0} : Point2{0.1, 0};
+    const double radius = is_outer ? 1.0 : 0.3;
+    for (const VertexId v : r.tr.segment_chain(s)) {
+      const Point2 x = r.tr.point(v);
+      BOOST_TEST(std::fabs(std::hypot(x.x - c.x, x.y - c.y) - radius) <= 1e-14, "vertex " << describe(x) << " is off its circle");
+      ++on_curve;
+    }
+  }
+  BOOST_TEST(on_curve > 100u);  // the circles were split many times
+  mpq_class area2 = 0;
+  for (const auto& t : kept(r)) area2 += q_area2(t[0], t[1], t[2]);
+  const double annulus = std::numbers::pi * (1.0 - 0.09);
+  const double polygons = 4 * std::sqrt(2.0) * 1.0 - 1.5 * std::sqrt(3.0) * 0.09;  // the 8-gon less the hexagon
+  BOOST_TEST(std::fabs(area2.get_d() / 2 - annulus) < 0.01 * annulus);
+  BOOST_TEST(std::fabs(polygons - annulus) > 0.05 * annulus);  // (so the test means something)
+  // A bad curve index is refused.
+  QualityOptions bad = q;
+  bad.curved_segments[0].curve = 7;
+  Triangulation t2 = Triangulation::build(p.points, p.segments);
+  BOOST_CHECK_THROW(refine(t2, classify_domain(t2, d), bad), Error);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(refine_size_and_budget)

@@ -19,6 +19,8 @@
 #pragma once
 
 #include <cstddef>
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
@@ -29,6 +31,32 @@
 #include <gq/mesher/triangulation.hpp>
 
 namespace gq {
+
+/// A curve of the boundary, given by its points: point(t) for the parameters its segments use.
+struct Curve {
+  std::function<Point2(double t)> point;
+};
+
+/// The circle around `center` of radius `radius`: point(t) = center + radius (cos t, sin t).
+Curve circular_arc(const Point2& center, double radius);
+
+/// An input segment that stands for a piece of a curve: segment id `segment` (as given to Build)
+/// runs from curves[curve].point(t_begin) to curves[curve].point(t_end), its endpoints being those
+/// points (rounded). Splitting a constrained edge of it puts the new vertex at the curve's point
+/// for the mean of the edge's end parameters, so the mesh follows the curve as it is refined.
+struct CurvedSegment {
+  SegmentId segment = 0;
+  std::size_t curve = 0;
+  double t_begin = 0.0, t_end = 1.0;
+};
+
+/// The points and segments of a polyline along a curve, n pieces from t0 to t1 (appended to
+/// `points` and `segments`, segment ids the segments' indices), and their CurvedSegment records
+/// (appended to `curved`). With closed = true (t1 the end of a closed curve) the last point is the
+/// first one again. Pre: n >= 1 (n >= 3 when closed).
+void add_curve(std::vector<Point2>& points, std::vector<std::array<std::uint32_t, 2>>& segments,
+               std::vector<CurvedSegment>& curved, std::size_t curve_index, const Curve& curve, double t0, double t1,
+               std::size_t n, bool closed);
 
 /// What refine() aims for and the limits it works within.
 struct QualityOptions {
@@ -62,6 +90,11 @@ struct QualityOptions {
   double min_edge = 0.0;
   /// Progress and cancellation (gq::Cancelled; the triangulation is then a valid CDT).
   ProgressCallback progress;
+  /// Curved boundaries: the curves, and which segments stand for pieces of them. An edge of such a
+  /// segment is split at its point on the curve (in halves of the parameter interval) when that
+  /// point lies within half the edge's length of the edge's midpoint, else at the midpoint.
+  std::vector<Curve> curves;
+  std::vector<CurvedSegment> curved_segments;
 };
 
 /// A triangle below the angle bound that the input forces: its shortest edge joins the two segments
