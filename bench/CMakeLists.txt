@@ -56,6 +56,23 @@ else()
   target_sources(gq_bench_predicates PRIVATE no_cgal.cpp)
 endif()
 
+# gq_bench_refine: gq::refine (Chew's Algorithm A) against CGAL's 2D mesher (Delaunay_mesher_2).
+# Built with or without CGAL: without it, no_refine_cgal.cpp stands in and the bench measures
+# gqmesh alone (the CGAL columns read n/a). The CGAL side is a library of its own for CGAL's flags.
+#   cmake --build build-bench --target gq_bench_refine
+#   build-bench/bench/gq_bench_refine [--target-triangles 1000000] [--reps 3]
+add_executable(gq_bench_refine refine_bench.cpp)
+gq_target_options(gq_bench_refine)
+target_link_libraries(gq_bench_refine PRIVATE gq::mesher)
+if(CGAL_FOUND)
+  add_library(gq_bench_refine_cgal STATIC refine_cgal.cpp)
+  gq_target_options(gq_bench_refine_cgal)
+  target_link_libraries(gq_bench_refine_cgal PRIVATE CGAL::CGAL GMP::gmpxx MPFR::mpfr)
+  target_link_libraries(gq_bench_refine PRIVATE gq_bench_refine_cgal)
+else()
+  target_sources(gq_bench_refine PRIVATE no_refine_cgal.cpp)
+endif()
+
 # With the tests on, a short run doubles as a cross-check: the exit status is 1 if gqmesh and CGAL
 # disagree on any sign (both claim exactness, so one of them would have a bug).
 if(GQ_BUILD_TESTS)

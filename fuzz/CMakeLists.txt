@@ -1,7 +1,10 @@
 # Fuzz targets: one per predicate, and one for the kernel's predicates and constructions, each
 # differential against the exact oracles of tests/support; one for the constrained Delaunay
-# triangulation (fuzz_cdt: validate() after every operation); and one for the Triangle-format readers
-# of the tools (fuzz_poly_reader, built when the tools are: it needs gq_io).
+# triangulation (fuzz_cdt: validate() after every operation); one for the quality refinement
+# (fuzz_refine: gq::refine with a small Steiner budget, then validate(), the input vertices, the angle
+# bound checked exactly in GMP rationals, exemptions and the reasons for unrefined triangles); and
+# one for the Triangle-format readers of the tools (fuzz_poly_reader, built when the tools are: it
+# needs gq_io).
 #
 # Each target builds two ways:
 #   fuzz_<name>_replay  always, with any compiler: replay_main.cpp runs the target over files and
@@ -10,7 +13,7 @@
 #                       UndefinedBehaviorSanitizer, linked with a coverage-instrumented copy of the
 #                       predicates so that libFuzzer sees their branches. fuzz/campaign runs these.
 
-set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere fuzz_kernel fuzz_cdt)
+set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere fuzz_kernel fuzz_cdt fuzz_refine)
 if(TARGET gq_io)
   list(APPEND GQ_FUZZ_TARGETS fuzz_poly_reader)
 endif()
@@ -18,6 +21,7 @@ endif()
 # the reader target needs gq_io, which brings the kernel).
 set(GQ_FUZZ_LIB_fuzz_kernel kernel)
 set(GQ_FUZZ_LIB_fuzz_cdt mesher)
+set(GQ_FUZZ_LIB_fuzz_refine mesher)
 set(GQ_FUZZ_LIB_fuzz_poly_reader io)
 
 # The oracle: tests/CMakeLists.txt defines gq_test_support when the tests are on; otherwise the same

@@ -136,19 +136,80 @@ def seeds(dim, n, rng):
     return out
 
 
+# fuzz_refine (its own layout, see the header comment of fuzz_refine.cpp): a 13-byte header, then
+# the mode's payload.
+R_GRID, R_COLLINEAR, R_CROSSINGS, R_DUPLICATE, R_EXTREME, R_FAN, R_STAR, R_COMB, R_TOUCHING, R_POLYGON = range(10)
+NO_HULL, HOLE_SEED, HOLE_SQUARE, FRAME, REGION = 0x01, 0x02, 0x04, 0x08, 0x10  # domain byte
+ANGLE = {30: 0, 20: 1, 25: 2, 33: 3, 34: 4, 0: 5}  # quality byte, bits 0-2
+OFF_CENTERS, NO_SPLITS, MAX_AREA = 0x08, 0x10, 0x20
+
+
+def refine_header(mode, count=0, second=0, scale=0, offset=0, domain=0, angle=30, quality=0, areas=0,
+                  budget=400, seed_a=0, seed_b=1, size=0):
+    """budget: max_steiner (at most 2000); offset: None or k for 2^k; scale: the exponent (s8)."""
+    return bytes([mode, count, second, scale & 0xff, 0 if offset is None or offset == 0 else 0x80 | offset,
+                  domain, ANGLE[angle] | quality, areas]) + struct.pack("<H", 2000 - budget) + bytes([seed_a, seed_b, size])
+
+
+def refine_seeds(rng):
+    rnd = lambda k: bytes(rng.randrange(256) for _ in range(k))
+    s8 = lambda v: v & 0xff
+    out = {}
+    # The generators of fuzz_cdt, with a frame or the convex hull as the domain.
+    out["grid-frame"] = refine_header(R_GRID, 10, 6, domain=NO_HULL | FRAME) + rnd(20 + 12)
+    out["collinear-hull-20"] = refine_header(R_COLLINEAR, 12, 5, angle=20) + rnd(60)
+    out["crossings-hull-25-off-centers"] = refine_header(R_CROSSINGS, 8, 6, angle=25, quality=OFF_CENTERS) + rnd(32 + 12)
+    out["duplicate-frame-33"] = refine_header(R_DUPLICATE, 12, 8, domain=NO_HULL | FRAME, angle=33) + rnd(50)
+    out["extreme-subnormal"] = refine_header(R_EXTREME, 6, 4) + struct.pack("<H", 0) + rnd(12 + 8)
+    out["extreme-2p400-34"] = refine_header(R_EXTREME, 6, 4, angle=34) + struct.pack("<H", 1470) + rnd(12 + 8)
+    # Small input angles.
+    fan = lambda steps: b"".join(bytes([0x40, e, 0x20]) for e in steps)
+    out["fan-tiny-angles"] = (refine_header(R_FAN, 3, budget=300) + bytes([s8(-2), 3]) + struct.pack("<H", 5000) +
+                              bytes([0x01, 0x20]) + fan([20, 3]))
+    out["fan-wedge-1-degree-off-centers"] = (refine_header(R_FAN, 0, quality=OFF_CENTERS, budget=300) + bytes([0, 0]) +
+                                             struct.pack("<H", 0) + bytes([0x01, 0x10]) + fan([6]))
+    out["star-thin-spikes"] = (refine_header(R_STAR, 2, domain=NO_HULL, budget=500) + bytes([0, 0]) + struct.pack("<H", 1234) +
+                               b"".join(bytes([rng.randrange(64), 0, 10]) for _ in range(5)))
+    out["star-square-hole-25"] = (refine_header(R_STAR, 4, domain=NO_HULL | HOLE_SQUARE, angle=25, seed_a=0, seed_b=0, size=4) +
+                                  bytes([0, 0]) + struct.pack("<H", 0) + b"".join(bytes([0, 0, 3]) for _ in range(7)))
+    out["comb"] = refine_header(R_COMB, 6, domain=NO_HULL, budget=600) + bytes([6, 5, 3]) + bytes(2 * 7)
+    out["comb-tilted-no-splits"] = (refine_header(R_COMB, 4, domain=NO_HULL, quality=NO_SPLITS, budget=600) + bytes([4, 8, 2]) +
+                                    b"".join(bytes([rng.randrange(256), s8(rng.randrange(-20, 20))]) for _ in range(5)))
+    # Near-touching features.
+    out["touching-vertex-near-segment"] = (refine_header(R_TOUCHING, 1, domain=NO_HULL, budget=500) +
+                                           bytes([0x10, s8(-5), s8(-3), 7, 5, 128, 1, s8(-1), s8(-6), 4]) +
+                                           bytes([0x10, 2, 0, s8(-4), 6, 85, 0, 2, 0, 0]))
+    out["touching-parallel-segments"] = (refine_header(R_TOUCHING, 0, domain=NO_HULL, budget=500) +
+                                         bytes([1, s8(-6), s8(-2), 6, 3, 1, 1, 0, 2]))
+    out["touching-near-duplicate-20"] = (refine_header(R_TOUCHING, 0, angle=20, budget=400) +
+                                         bytes([2, 0, 0, 5, 1, 2, s8(-3), s8(-4), 4]))
+    # Polygons: a region with an area bound, a global bound without an angle bound, far off the origin.
+    out["polygon-region-area"] = (refine_header(R_POLYGON, 9, 2, domain=NO_HULL | REGION, quality=MAX_AREA, areas=0x32,
+                                                budget=400) + rnd(12 + 12 + 4))
+    out["polygon-area-only"] = refine_header(R_POLYGON, 5, 0, domain=NO_HULL, angle=0, quality=MAX_AREA, areas=4) + rnd(16)
+    out["polygon-offset-2p40-hole-seed"] = (refine_header(R_POLYGON, 7, 1, scale=-10, offset=40, domain=HOLE_SEED, seed_a=3,
+                                                          seed_b=7, budget=400) + rnd(20 + 2))
+    out["polygon-no-budget"] = refine_header(R_POLYGON, 6, 0, domain=NO_HULL, budget=0) + rnd(14)
+    return out
+
+
+def write_seeds(corpus, target, data_by_name):
+    d = os.path.join(corpus, target)
+    os.makedirs(d, exist_ok=True)
+    for name in os.listdir(d):
+        if name.startswith("seed-"):
+            os.remove(os.path.join(d, name))
+    for name, data in data_by_name.items():
+        with open(os.path.join(d, "seed-" + name), "wb") as f:
+            f.write(data)
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     corpus = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "corpus")
     for target, (dim, n) in TARGETS.items():
-        rng = random.Random(target)
-        d = os.path.join(corpus, target)
-        os.makedirs(d, exist_ok=True)
-        for name in os.listdir(d):
-            if name.startswith("seed-"):
-                os.remove(os.path.join(d, name))
-        for name, data in seeds(dim, n, rng).items():
-            with open(os.path.join(d, "seed-" + name), "wb") as f:
-                f.write(data)
+        write_seeds(corpus, target, seeds(dim, n, random.Random(target)))
+    write_seeds(corpus, "fuzz_refine", refine_seeds(random.Random("fuzz_refine")))
 
 
 if __name__ == "__main__":

@@ -145,7 +145,15 @@ bool angle_below_60(const Point2& apex, const Point2& a, const Point2& b) {
 }
 
 double angle_degrees(const Point2& apex, const Point2& a, const Point2& b) {
-  const double ux = a.x - apex.x, uy = a.y - apex.y, wx = b.x - apex.x, wy = b.y - apex.y;
+  double ux = a.x - apex.x, uy = a.y - apex.y, wx = b.x - apex.x, wy = b.y - apex.y;
+  // Scaled by a power of two first: the products neither overflow nor underflow.
+  const double m = std::max({std::fabs(ux), std::fabs(uy), std::fabs(wx), std::fabs(wy)});
+  if (!(m > 0) || !std::isfinite(m)) return 0.0;
+  const int e = std::ilogb(m);
+  ux = std::ldexp(ux, -e);
+  uy = std::ldexp(uy, -e);
+  wx = std::ldexp(wx, -e);
+  wy = std::ldexp(wy, -e);
   return std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180.0 / 3.14159265358979323846;
 }
 
@@ -186,6 +194,27 @@ class Refiner {
   }
   std::uint32_t cls_of(TriangleId u) const { return u < cls_.size() ? cls_[u] : no_index; }
   void finish();
+  // The logged slots still tagged `pending` take the region of a neighbour across an unconstrained
+  // edge, from the tagged ones outward (regions are bounded by constrained edges).
+  static constexpr std::uint32_t pending = 0xfffffffdu;
+  void flood_pending() {
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (const TriangleId u : log_) {
+        if (cls_of(u) != pending) continue;
+        for (CornerId c = 3 * u; c < 3 * u + 3; ++c) {
+          if (tr_.is_constrained(c)) continue;
+          const std::uint32_t other = cls_of(tr_.opposite(c) / 3);
+          if (other == pending) continue;
+          tag(u, other);
+          progress = true;
+          break;
+        }
+      }
+    }
+    for (const TriangleId u : log_)
+      if (cls_of(u) == pending) tag(u, no_index);  // (not reached: enclosed by constrained and new edges)
+  }
 
   Tr& tr_;
   const Domain& domain_;
@@ -386,8 +415,9 @@ std::optional<std::size_t> Refiner::exempt_corner(TriangleId t) const {
       if (!x_ok) continue;
       const bool y_ok = y == cn.apex || on_segments(y, cn.second);
       if (!y_ok) continue;
-      if (x == cn.apex && !on_segments(r, cn.second) && r != cn.apex) continue;
-      if (y == cn.apex && !on_segments(r, cn.first) && r != cn.apex) continue;
+      // The corner and a vertex on one segment: the third vertex must lie on the other one.
+      if (x == cn.apex && !on_segments(r, cn.first)) continue;
+      if (y == cn.apex && !on_segments(r, cn.second)) continue;
       return i;
     }
   }
@@ -580,6 +610,7 @@ bool Refiner::split_edge(CornerId k, const Entry& e) {
     return false;
   }
   std::vector<VertexId> made;
+  const std::size_t vertices_before = tr_.vertex_count();
   try {
     if (how == curved) {
       made.push_back(tr_.split_at(k, curve_point));
@@ -602,13 +633,16 @@ bool Refiner::split_edge(CornerId k, const Entry& e) {
       return false;
     }
   }
-  added_ += made.size();
-  rep_.split_vertices += made.size();
+  // A split point off the edge's line reroutes the edge's segments through it; when another segment
+  // passes within an ulp or so, the new pieces cross it and make crossing vertices too. They count
+  // against the budget like any other vertex (and are rounded at the end).
+  const std::size_t new_vertices = tr_.vertex_count() - vertices_before;
+  added_ += new_vertices;
+  rep_.split_vertices += new_vertices;
   // Tag. Turning counterclockwise around a new vertex s from its edge toward q, the triangles are on
   // the left of p -> q until the edge toward p, then on the right. A split point off the edge's
   // line (a rounded one) also re-triangulates next to the old edge, away from s: those triangles
   // take the region of a neighbour across an unconstrained edge, from the tagged ones outward.
-  constexpr std::uint32_t pending = 0xfffffffdu;
   for (const TriangleId u : log_) tag(u, pending);
   for (std::size_t i = 0; i < made.size(); ++i) {
     const VertexId s = made[i];
@@ -625,22 +659,7 @@ bool Refiner::split_edge(CornerId k, const Entry& e) {
       c = next_corner(tr_.opposite(next_corner(c)));
     } while (c != start);
   }
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (const TriangleId u : log_) {
-      if (cls_of(u) != pending) continue;
-      for (CornerId c = 3 * u; c < 3 * u + 3; ++c) {
-        if (tr_.is_constrained(c)) continue;
-        const std::uint32_t other = cls_of(tr_.opposite(c) / 3);
-        if (other == pending) continue;
-        tag(u, other);
-        progress = true;
-        break;
-      }
-    }
-  }
-  for (const TriangleId u : log_)
-    if (cls_of(u) == pending) tag(u, no_index);  // (not seen: enclosed by constrained edges and new)
+  flood_pending();
   grade_changed();
   for (const VertexId s : made) delete_near(s, l);
   return true;
@@ -687,6 +706,30 @@ void Refiner::delete_near(VertexId s, double l) {
 }
 
 void Refiner::finish() {
+  // Crossings made by rerouted segments are exact: to doubles, as everything written must be. When
+  // the rounding has to rebuild the mesh (slots change), each new triangle takes the region of the
+  // old triangle holding its centroid.
+  if (tr_.has_exact_vertices()) {
+    const Triangulation before = tr_;
+    const std::vector<std::uint32_t> old_cls = cls_;
+    log_.clear();
+    const RoundingReport rounding = tr_.round_to_doubles();
+    if (rounding.rebuilds > 0) {
+      cls_.assign(tr_.triangle_slots(), no_index);
+      for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {
+        if (!tr_.is_real(t)) continue;
+        const Point2 &a = tr_.point(tr_.vertex(3 * t)), &b = tr_.point(tr_.vertex(3 * t + 1)), &c = tr_.point(tr_.vertex(3 * t + 2));
+        const TriangleId old = before.locate({(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3});
+        cls_[t] = old != no_index && old < old_cls.size() ? old_cls[old] : no_index;
+      }
+    } else {
+      // Moved or merged vertices: what was written takes the region of a neighbour across an
+      // unconstrained edge.
+      for (const TriangleId u : log_) tag(u, pending);
+      flood_pending();
+    }
+    log_.clear();
+  }
   Domain& d = rep_.domain;
   const std::size_t n = tr_.triangle_slots();
   d.inside.assign(n, 0);
