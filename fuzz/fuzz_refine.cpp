@@ -5,7 +5,8 @@
 // the input on any violation:
 //   1. validate() passes (exact);
 //   2. every input vertex is still there, at its input point; the vertex counts add up
-//      (vertices added = inserted + split_vertices, live ones less the deleted), so that the budget
+//      (vertices added = inserted + split_vertices, live ones less the deleted and those the final
+//      rounding merged), so that the budget
 //      below bounds the vertices really added;
 //   3. every kept triangle that is neither exempt nor unrefined has its smallest angle at least the
 //      bound: for 30 degrees exactly in GMP rationals (4 s2 cross^2 >= a2 b2 c2, s2 the smallest
@@ -353,7 +354,7 @@ void check_refined(const Case& k, const gq::Triangulation& tr, const gq::RefineR
   const std::size_t added = rep.inserted + rep.split_vertices;
   if (added > q.max_steiner)
     fail(k, "refine exceeded max_steiner", std::to_string(rep.inserted) + " inserted + " + std::to_string(rep.split_vertices) + " split");
-  if (tr.vertex_count() != vertices_before + added || tr.live_vertex_count() + rep.deleted != live_before + added) {
+  if (tr.vertex_count() != vertices_before + added || tr.live_vertex_count() + rep.deleted + rep.rounding.merged != live_before + added) {
     std::size_t by_kind[5] = {};  // input, crossing, split, free, removed: of the vertices added
     for (gq::VertexId u = static_cast<gq::VertexId>(vertices_before); u < tr.vertex_count(); ++u)
       ++by_kind[static_cast<int>(tr.kind(u))];
@@ -361,7 +362,7 @@ void check_refined(const Case& k, const gq::Triangulation& tr, const gq::RefineR
          "vertices " + std::to_string(vertices_before) + " -> " + std::to_string(tr.vertex_count()) + ", live " +
              std::to_string(live_before) + " -> " + std::to_string(tr.live_vertex_count()) + "; report: inserted " +
              std::to_string(rep.inserted) + ", split " + std::to_string(rep.split_vertices) + ", deleted " +
-             std::to_string(rep.deleted) + "; the new vertices: " + std::to_string(by_kind[0]) + " input, " +
+             std::to_string(rep.deleted) + ", merged by rounding " + std::to_string(rep.rounding.merged) + "; the new vertices: " + std::to_string(by_kind[0]) + " input, " +
              std::to_string(by_kind[1]) + " crossing, " + std::to_string(by_kind[2]) + " split, " +
              std::to_string(by_kind[3]) + " free, " + std::to_string(by_kind[4]) + " removed");
   }

@@ -714,6 +714,7 @@ void Refiner::finish() {
     const std::vector<std::uint32_t> old_cls = cls_;
     log_.clear();
     const RoundingReport rounding = tr_.round_to_doubles();
+    rep_.rounding = rounding;
     if (rounding.rebuilds > 0) {
       cls_.assign(tr_.triangle_slots(), no_index);
       for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {

@@ -61,7 +61,10 @@ void add_curve(std::vector<Point2>& points, std::vector<std::array<std::uint32_t
 /// What refine() aims for and the limits it works within.
 struct QualityOptions {
   /// The smallest angle a triangle may have, in degrees: 0 for none, else in [1, 34] (gq::Error
-  /// otherwise; above 34 degrees termination is not assured). 30 is decided exactly.
+  /// otherwise). 30 is decided exactly. Chew's proof covers 30 degrees; up to 33 every measured
+  /// input finished, but at 34 some inputs refine on until the Steiner budget or the edge floor
+  /// stops them (bench/refine_bench.cpp: 7 of 24 configurations); the report then lists the
+  /// triangles left. Set max_steiner when asking for more than 33.
   double min_angle = 30.0;
   /// > 0: triangles of larger area fail (Triangle's -a with a number).
   double max_area = 0.0;
@@ -75,8 +78,9 @@ struct QualityOptions {
   /// function. It must accept every small enough well-shaped triangle, or refinement goes on until
   /// the budget stops it.
   std::function<bool(const Point2& a, const Point2& b, const Point2& c)> too_big;
-  /// Insert Üngör's off-centers instead of circumcenters for skinny triangles: fewer triangles at
-  /// the same bound.
+  /// Insert Üngör's off-centers instead of circumcenters for skinny triangles. (Meant to give fewer
+  /// triangles at the same bound; measured so far it gives 1 to 15% more without a size bound and
+  /// the same with one: see docs/performance.md.)
   bool off_centers = false;
   /// false (Triangle's -Y): no vertex is added on a segment; a triangle whose circumcenter lies
   /// beyond a segment is then left unrefined (reported).
@@ -125,6 +129,9 @@ struct RefineReport {
   std::size_t split_vertices = 0;  ///< vertices added on segments
   std::size_t deleted = 0;    ///< free vertices deleted near new split vertices
   std::size_t hull_segments = 0;  ///< convex hull edges made constrained (a domain with convex_hull)
+  /// The final round_to_doubles() of crossing vertices that refinement made (a rerouted split
+  /// segment crossing another within an ulp or so); its merged vertices are no longer live.
+  RoundingReport rounding;
   double h = 0.0;             ///< the paper's h, from the input
   double min_edge = 0.0;      ///< the edge floor used
   /// The smallest angle of any kept triangle that is not exempt, in degrees (approximate; 60 for
