@@ -502,7 +502,16 @@ void Refiner::refine_triangle(const Entry& e) {
     }
     source = e.v[far];
   }
-  const TravelResult path = tr_.travel(source, target);
+  // A target strictly inside the triangle itself (most well-shaped triangles, refined for size):
+  // reached, no walk.
+  TravelResult path;
+  if (orientation(a, b, target) == Sign::positive && orientation(b, c, target) == Sign::positive &&
+      orientation(c, a, target) == Sign::positive) {
+    path.reached = true;
+    path.triangle = e.t;
+  } else {
+    path = tr_.travel(source, target);
+  }
   CornerId blocked = no_index;
   if (path.reached) {
     const TriangleId t = path.triangle;
@@ -738,6 +747,19 @@ void Refiner::finish() {
   if (attributes) d.attribute.assign(n, 0.0);
   if (areas) d.max_area.assign(n, -1.0);
   rep_.smallest_angle = rep_.smallest_angle_all = 60.0;
+  // The smallest angles in degrees cost an atan2 each: in doubles first, sin^2 of the smallest
+  // angle (cross^2 over the two longer squared edges), and the angle only for a new smallest
+  // (or where the doubles under- or overflow).
+  double least_all = INFINITY, least = INFINITY;
+  auto sin2_smallest = [](const Point2& a, const Point2& b, const Point2& c) {
+    const double ab = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
+    const double bc = (c.x - b.x) * (c.x - b.x) + (c.y - b.y) * (c.y - b.y);
+    const double ca = (a.x - c.x) * (a.x - c.x) + (a.y - c.y) * (a.y - c.y);
+    const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    const double product = ab * bc * ca / std::min({ab, bc, ca});
+    const double s2 = cross * cross / product;
+    return product > 0x1p-900 && product < 0x1p900 && std::isfinite(s2) ? s2 : -1.0;
+  };
   for (TriangleId t = 0; t < n; ++t) {
     const std::uint32_t c = cls_of(t);
     if (c == no_index || !tr_.is_real(t)) continue;
@@ -747,17 +769,27 @@ void Refiner::finish() {
     if (areas) d.max_area[t] = classes_[c].max_area;
     const auto v = vertices(t);
     const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &cc = tr_.point(v[2]);
-    const double angle = smallest_angle_degrees(Triangle2{a, b, cc});
-    rep_.smallest_angle_all = std::min(rep_.smallest_angle_all, angle);
+    const double s2 = sin2_smallest(a, b, cc);
     const bool shape = fails_shape(a, b, cc);
     const std::optional<std::size_t> corner = shape ? exempt_corner(t) : std::nullopt;
+    const bool failing = !corner && (shape || fails_size(t, a, b, cc));
+    const bool new_least = s2 < 0 || s2 <= least_all || (!corner && s2 <= least);
+    const double angle = corner || failing || new_least ? smallest_angle_degrees(Triangle2{a, b, cc}) : 60.0;
+    if (new_least) {
+      if (s2 >= 0) least_all = std::min(least_all, s2);
+      rep_.smallest_angle_all = std::min(rep_.smallest_angle_all, angle);
+    }
     if (corner) {
       const Corner& k = corners_[*corner];
+      rep_.smallest_angle_all = std::min(rep_.smallest_angle_all, angle);
       rep_.exempt.push_back({t, k.apex, k.degrees, angle});
       continue;
     }
-    rep_.smallest_angle = std::min(rep_.smallest_angle, angle);
-    if (shape || fails_size(t, a, b, cc)) {
+    if (new_least || failing) {
+      if (s2 >= 0) least = std::min(least, s2);
+      rep_.smallest_angle = std::min(rep_.smallest_angle, angle);
+    }
+    if (failing) {
       auto sorted = v;
       std::sort(sorted.begin(), sorted.end());
       const auto it = given_up_.find(sorted);
