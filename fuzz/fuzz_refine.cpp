@@ -63,6 +63,8 @@
 #include <gq/mesher/triangulation.hpp>
 #include <gq/mesher/validate.hpp>
 
+#include <kernel_oracle.hpp>
+
 #include "decode.hpp"
 
 namespace {
@@ -309,29 +311,14 @@ void decode_polygon(gq::fuzz::ByteReader& in, Case& k, std::size_t count, std::s
     k.segs.push_back({index_of(base + in.u8() % n), index_of(base + in.u8() % n)});
 }
 
-// Exact: the smallest angle of a b c is at least 30 degrees (the shortest edge at least the
-// circumradius): 4 s2 cross^2 >= a2 b2 c2.
+// The oracles of tests/support: 30 degrees exactly in rationals (the shortest edge at least the
+// circumradius), other bounds in long double.
 bool at_least_30_exact(const Point2& a, const Point2& b, const Point2& c) {
-  const mpq_class ax(a.x), ay(a.y), bx(b.x), by(b.y), cx(c.x), cy(c.y);
-  const mpq_class abx = bx - ax, aby = by - ay, bcx = cx - bx, bcy = cy - by, cax = ax - cx, cay = ay - cy;
-  const mpq_class ab2 = abx * abx + aby * aby, bc2 = bcx * bcx + bcy * bcy, ca2 = cax * cax + cay * cay;
-  const mpq_class cross = abx * (cy - ay) - aby * (cx - ax);
-  mpq_class s2 = ab2;
-  if (bc2 < s2) s2 = bc2;
-  if (ca2 < s2) s2 = ca2;
-  return 4 * s2 * cross * cross >= ab2 * bc2 * ca2;
+  using namespace gq::testing;
+  return !oracle_below_30(qpoint(a.data()), qpoint(b.data()), qpoint(c.data()));
 }
-
 long double smallest_angle(const Point2& a, const Point2& b, const Point2& c) {
-  const Point2 p[3] = {a, b, c};
-  long double best = 180;
-  for (int i = 0; i < 3; ++i) {
-    const Point2 &o = p[i], &u = p[(i + 1) % 3], &w = p[(i + 2) % 3];
-    const long double ux = static_cast<long double>(u.x) - o.x, uy = static_cast<long double>(u.y) - o.y;
-    const long double wx = static_cast<long double>(w.x) - o.x, wy = static_cast<long double>(w.y) - o.y;
-    best = std::min(best, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / std::numbers::pi_v<long double>);
-  }
-  return best;
+  return gq::testing::smallest_angle_long(a.data(), b.data(), c.data());
 }
 
 std::string describe_triangle(const gq::Triangulation& tr, gq::TriangleId t) {

@@ -105,28 +105,24 @@ struct Corner {
 Point2 circumcenter_plain(const Point2& a, const Point2& b, const Point2& c, double& r) {
   double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
   const double m = std::max({std::fabs(bx), std::fabs(by), std::fabs(cx), std::fabs(cy)});
-  if (m > 0x1p-400 && m < 0x1p400) {  // no scaling needed
-    const double d = 2.0 * (bx * cy - by * cx);
-    const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-    const double ux = (cy * b2 - by * c2) / d, uy = (bx * c2 - cx * b2) / d;
-    if (!std::isfinite(ux) || !std::isfinite(uy)) {
-      r = INFINITY;
-      return a;
-    }
-    r = std::sqrt(ux * ux + uy * uy);
-    return {a.x + ux, a.y + uy};
+  // Within [2^-400, 2^400] no product below under- or overflows: no scaling (e = 0).
+  const int e = (m > 0x1p-400 && m < 0x1p400) || !(m > 0 && std::isfinite(m)) ? 0 : std::ilogb(m);
+  if (e != 0) {
+    bx = std::ldexp(bx, -e);
+    by = std::ldexp(by, -e);
+    cx = std::ldexp(cx, -e);
+    cy = std::ldexp(cy, -e);
   }
-  const int e = m > 0 && std::isfinite(m) ? std::ilogb(m) : 0;
-  bx = std::ldexp(bx, -e);
-  by = std::ldexp(by, -e);
-  cx = std::ldexp(cx, -e);
-  cy = std::ldexp(cy, -e);
   const double d = 2.0 * (bx * cy - by * cx);
   const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
   const double ux = (cy * b2 - by * c2) / d, uy = (bx * c2 - cx * b2) / d;
   if (!std::isfinite(ux) || !std::isfinite(uy)) {
     r = INFINITY;
     return a;
+  }
+  if (e == 0) {
+    r = std::sqrt(ux * ux + uy * uy);
+    return {a.x + ux, a.y + uy};
   }
   r = std::ldexp(std::hypot(ux, uy), e);
   return {a.x + std::ldexp(ux, e), a.y + std::ldexp(uy, e)};

@@ -2,6 +2,8 @@
 // definition: the apex of the isosceles triangle on the shortest edge with apex angle theta, or the
 // circumcenter when that is nearer the edge's midpoint), and the returned point sees the shortest
 // edge under an angle of at least theta.
+#include <kernel_oracle.hpp>
+
 #include "construction_oracles.hpp"
 
 namespace gq::test {
@@ -233,14 +235,7 @@ BOOST_AUTO_TEST_CASE(near_ties_between_circumcenter_and_off_center_are_decided_e
 BOOST_AUTO_TEST_CASE(smallest_angle_degrees_matches_a_long_double_oracle) {
   Rng rng(4242);
   auto oracle = [](const Triangle2& t) {
-    const Point2 p[3] = {t.a, t.b, t.c};
-    long double best = 180;
-    for (int i = 0; i < 3; ++i) {
-      const long double ux = static_cast<long double>(p[(i + 1) % 3].x) - p[i].x, uy = static_cast<long double>(p[(i + 1) % 3].y) - p[i].y;
-      const long double wx = static_cast<long double>(p[(i + 2) % 3].x) - p[i].x, wy = static_cast<long double>(p[(i + 2) % 3].y) - p[i].y;
-      best = std::min(best, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180.0L / 3.141592653589793238462643383279L);
-    }
-    return static_cast<double>(best);
+    return static_cast<double>(gq::testing::smallest_angle_long(t.a.data(), t.b.data(), t.c.data()));
   };
   for (int i = 0; i < 20000; ++i) {
     Triangle2 t = i % 2 == 0 ? well_shaped_triangle(rng, 1.0) : skinny_triangle(rng);

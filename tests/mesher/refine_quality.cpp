@@ -10,6 +10,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <kernel_oracle.hpp>
+
 #include "mesher_oracle.hpp"
 
 namespace gq::test {
@@ -140,27 +142,13 @@ Refined mesh(const Pslg& p, const QualityOptions& q, bool convex_hull = false) {
   return r;
 }
 
-// Exact: the smallest angle of a b c is at least 30 degrees (shortest edge >= circumradius).
+// The oracles of tests/support: 30 degrees exactly in rationals, other bounds in long double.
 bool q_at_least_30(const Point2& a, const Point2& b, const Point2& c) {
-  const mpq_class ab = (q(b.x) - q(a.x)) * (q(b.x) - q(a.x)) + (q(b.y) - q(a.y)) * (q(b.y) - q(a.y));
-  const mpq_class bc = (q(c.x) - q(b.x)) * (q(c.x) - q(b.x)) + (q(c.y) - q(b.y)) * (q(c.y) - q(b.y));
-  const mpq_class ca = (q(a.x) - q(c.x)) * (q(a.x) - q(c.x)) + (q(a.y) - q(c.y)) * (q(a.y) - q(c.y));
-  const mpq_class cross = q_area2(a, b, c);
-  const mpq_class s = std::min({ab, bc, ca});
-  return 4 * s * cross * cross >= ab * bc * ca;
+  using namespace gq::testing;
+  return !oracle_below_30(qpoint(a.data()), qpoint(b.data()), qpoint(c.data()));
 }
-
-// The smallest angle in long double, for the bounds other than 30 degrees.
 long double smallest_angle(const Point2& a, const Point2& b, const Point2& c) {
-  const Point2 p[3] = {a, b, c};
-  long double best = 180;
-  for (int i = 0; i < 3; ++i) {
-    const Point2 &o = p[i], &u = p[(i + 1) % 3], &w = p[(i + 2) % 3];
-    const long double ux = static_cast<long double>(u.x) - o.x, uy = static_cast<long double>(u.y) - o.y;
-    const long double wx = static_cast<long double>(w.x) - o.x, wy = static_cast<long double>(w.y) - o.y;
-    best = std::min(best, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / std::numbers::pi_v<long double>);
-  }
-  return best;
+  return gq::testing::smallest_angle_long(a.data(), b.data(), c.data());
 }
 
 // The kept triangles as point triples.

@@ -4,6 +4,8 @@
 
 #include <gmpxx.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace gq::testing {
@@ -84,6 +86,20 @@ inline SmallestAngleSine2 smallest_angle_sine2(const QPoint& a, const QPoint& b,
 inline bool oracle_below_30(const QPoint& a, const QPoint& b, const QPoint& c) {
   const SmallestAngleSine2 s = smallest_angle_sine2(a, b, c);
   return s.num == 0 || 4 * s.num < s.den;
+}
+
+/// The smallest angle of abc in degrees, in long double (atan2 of the cross and dot products at
+/// each corner): for the angle bounds other than 30 degrees, which have no rational test.
+inline long double smallest_angle_long(const double* a, const double* b, const double* c) {
+  const double* p[3] = {a, b, c};
+  long double best = 180;
+  for (int i = 0; i < 3; ++i) {
+    const double *o = p[i], *u = p[(i + 1) % 3], *w = p[(i + 2) % 3];
+    const long double ux = static_cast<long double>(u[0]) - o[0], uy = static_cast<long double>(u[1]) - o[1];
+    const long double wx = static_cast<long double>(w[0]) - o[0], wy = static_cast<long double>(w[1]) - o[1];
+    best = std::min(best, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / 3.141592653589793238462643383279L);
+  }
+  return best;
 }
 
 /// The circumcenter by Cramer's rule on absolute coordinates: |x - a|^2 = |x - b|^2 = |x - c|^2 is
