@@ -2,7 +2,7 @@
 // CGAL's 2D Delaunay mesher (Mesh_2), measured in the same run on the same PSLGs.
 //
 //   gq_bench_refine [--target-triangles N] [--side-target N] [--reps R] [--case NAME] [--angle A] [--size none|area|edge]
-//                   [--variant cc|off] [--impl gq|cgal] [--area A] [--edge S] [--seed S] [--wall]
+//                   [--variant cc|off|fewest] [--impl gq|cgal] [--area A] [--edge S] [--seed S] [--wall]
 //                   [--cap N] [--cap-unsized N] [--no-check]
 //
 // Inputs (built in code, deterministic):
@@ -18,7 +18,9 @@
 //   none   no size bound (the triangle-count comparison)
 //   area   gqmesh: QualityOptions::max_area = A; CGAL: the edge bound S (CGAL has no area bound)
 //   edge   gqmesh: QualityOptions::too_big = "longest edge > S" (CGAL's size criterion); CGAL: S
-// each with gqmesh's circumcenters (cc) and Üngör's off-centers (off, QualityOptions::off_centers).
+// each with gqmesh's circumcenters (cc) and Üngör's off-centers (off, QualityOptions::off_centers,
+// which take the skinniest triangle first), and without a size bound also off-centers followed by
+// the coarsening pass (fewest: QualityOptions::coarsen; with a size bound only on --variant fewest).
 // A and S are calibrated (untimed) so that the 30-degree mesh of holes-polyline has about
 // --target-triangles triangles (default 1,000,000), that of the other inputs about --side-target
 // (default: the same; at most the target): A with gqmesh at 30 degrees, S with CGAL at 30
@@ -334,7 +336,7 @@ struct Options {
 struct GqConfig {
   double angle = 30.0;
   Size size = Size::none;
-  bool off_centers = false;
+  bool off_centers = false, coarsen = false;
   double area = 0.0, edge = 0.0;
   std::size_t max_steiner = 0;
 };
@@ -362,6 +364,7 @@ GqRun run_gq(const std::vector<gq::Point2>& pts, const Input& in, const GqConfig
     gq::QualityOptions q;
     q.min_angle = cfg.angle;
     q.off_centers = cfg.off_centers;
+    q.coarsen = cfg.coarsen;
     q.max_steiner = cfg.max_steiner;
     const double s2 = cfg.edge * cfg.edge;
     if (cfg.size == Size::area) q.max_area = cfg.area;
@@ -510,10 +513,14 @@ Bounds calibrate(const Input& in, const std::vector<gq::Point2>& pts, CgalMesher
 
 // --- Runs ----------------------------------------------------------------------------------------
 
+// The gqmesh variants: circumcenters, off-centers, off-centers and coarsening.
+const char* variant_key(int v) { return v == 0 ? "cc" : v == 1 ? "off" : "fewest"; }
+const char* variant_name(int v) { return v == 0 ? "circumcenters" : v == 1 ? "off-centers" : "off-centers + coarsen"; }
+
 struct Row {
   std::size_t group = 0;
   Size size = Size::none;
-  bool off = false;
+  int variant = 0;
   std::vector<double> cpu, wall, rcpu, rwall;
   GqRun first;
   std::vector<std::string> failures;
@@ -554,16 +561,17 @@ void run_group(Group& g, std::vector<Row>& rows, const std::vector<std::size_t>&
         GqConfig c;
         c.angle = ang.degrees;
         c.size = row.size;
-        c.off_centers = row.off;
+        c.off_centers = row.variant >= 1;
+        c.coarsen = row.variant == 2;
         c.area = g.bounds.area;
         c.edge = g.bounds.edge;
         c.max_steiner = cap;
         std::fprintf(stderr, "%s %s deg %s %s: repetition %d/%d: gqmesh ...\n", g.in->name, ang.label,
-                     name_of(row.size), row.off ? "off" : "cc", rep + 1, o.reps);
+                     name_of(row.size), variant_key(row.variant), rep + 1, o.reps);
         GqRun r = run_gq(pts, *g.in, c, first && o.check);
         char head[160];
         std::snprintf(head, sizeof head, "%s, %s deg, size %s, %s (repetition %d): ", g.in->name, ang.label,
-                      name_of(row.size), row.off ? "off-centers" : "circumcenters", rep + 1);
+                      name_of(row.size), variant_name(row.variant), rep + 1);
         if (!r.error.empty()) {
           row.failures.push_back(head + one_line("threw: " + r.error));
         } else {
@@ -671,7 +679,7 @@ void print_main_table(const std::vector<Row>& rows, const std::vector<Group>& gr
                                                        static_cast<double>(g.first.faces_in_domain))
                                            : "n/a";
     std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                g.in->name, angles()[g.angle].label, name_of(r.size), r.off ? "off-centers" : "circumcenters",
+                g.in->name, angles()[g.angle].label, name_of(r.size), variant_name(r.variant),
                 gq_ms(r, false).c_str(), cgal_ms(g, false).c_str(), gk && ck ? ratio_str(gt, ct).c_str() : "n/a",
                 gq_ms(r, true).c_str(), cgal_ms(g, true).c_str(), gk && ck ? ratio_str(grt, crt).c_str() : "n/a",
                 gtri.c_str(), ctri.c_str(), tri_ratio.c_str(), gk ? fmt("%.2f", r.first.smallest).c_str() : "n/a",
@@ -692,7 +700,7 @@ void print_detail_table(const std::vector<Row>& rows, const std::vector<Group>& 
     const bool gk = gq_ok(r), ck = cgal_ok(g);
     auto n = [](bool ok, std::size_t v) { return ok ? std::to_string(v) : std::string("n/a"); };
     std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", g.in->name,
-                angles()[g.angle].label, name_of(r.size), r.off ? "off-centers" : "circumcenters",
+                angles()[g.angle].label, name_of(r.size), variant_name(r.variant),
                 n(gk, r.first.vertices).c_str(), n(gk, r.first.inserted).c_str(), n(gk, r.first.split).c_str(),
                 n(gk, r.first.deleted).c_str(), n(gk, r.first.corners).c_str(),
                 gk ? mib_str(r.first.rss_growth).c_str() : "n/a", n(ck, g.first.vertices).c_str(),
@@ -711,11 +719,11 @@ struct Verdicts {
 };
 
 const Row* find_row(const std::vector<Row>& rows, const std::vector<Group>& groups, const char* input,
-                    const char* angle, Size size, bool off) {
+                    const char* angle, Size size, int variant) {
   for (const Row& r : rows) {
     const Group& g = groups[r.group];
     if (std::strcmp(g.in->name, input) == 0 && std::strcmp(angles()[g.angle].label, angle) == 0 && r.size == size &&
-        r.off == off)
+        r.variant == variant)
       return &r;
   }
   return nullptr;
@@ -726,11 +734,11 @@ void print_verdicts(const std::vector<Row>& rows, const std::vector<Group>& grou
   Verdicts v;
   char buf[512];
   // (a) The ~1M-triangle main case at 30 degrees with the area bound: gq time <= 0.15 x CGAL.
-  for (const bool off : {false, true}) {
+  for (const int off : {0, 1, 2}) {
     const Row* r = find_row(rows, groups, "holes-polyline", "30", Size::area, off);
     if (r == nullptr) continue;
     const Group& g = groups[r->group];
-    const char* variant = off ? "off-centers" : "circumcenters";
+    const char* variant = variant_name(off);
     if (!gq_ok(*r) || !cgal_ok(g)) {
       Verdicts::info(std::string("(a) holes-polyline, 30 deg, area bound, ") + variant +
                      ": not both implementations timed (n/a)");
@@ -749,7 +757,7 @@ void print_verdicts(const std::vector<Row>& rows, const std::vector<Group>& grou
                   min_of(prim(*r, true)) / min_of(prim(g, true)));
     Verdicts::info(buf);
   }
-  if (const Row* r = find_row(rows, groups, "holes-polyline", "30", Size::edge, false); r && gq_ok(*r) && cgal_ok(groups[r->group])) {
+  if (const Row* r = find_row(rows, groups, "holes-polyline", "30", Size::edge, 0); r && gq_ok(*r) && cgal_ok(groups[r->group])) {
     const Group& g = groups[r->group];
     std::snprintf(buf, sizeof buf,
                   "(a) apples to apples, holes-polyline, 30 deg, both longest edge <= S = %.4g: gq/CGAL time = %.3f, "
@@ -759,11 +767,11 @@ void print_verdicts(const std::vector<Row>& rows, const std::vector<Group>& grou
     Verdicts::info(buf);
   }
   // (b) 30 degrees, no size bound: gq triangles <= 0.85 x CGAL's, gq smallest (non-exempt) >= 30.
-  for (const bool off : {false, true}) {
+  for (const int off : {0, 1, 2}) {
     const Row* r = find_row(rows, groups, "holes-polyline", "30", Size::none, off);
     if (r == nullptr) continue;
     const Group& g = groups[r->group];
-    const char* variant = off ? "off-centers" : "circumcenters";
+    const char* variant = variant_name(off);
     if (!gq_ok(*r) || !cgal_ok(g)) {
       Verdicts::info(std::string("(b) holes-polyline, 30 deg, no size bound, ") + variant + ": n/a");
       continue;
@@ -772,7 +780,10 @@ void print_verdicts(const std::vector<Row>& rows, const std::vector<Group>& grou
     std::snprintf(buf, sizeof buf,
                   "(b) holes-polyline, 30 deg, no size bound, %s: gq %zu / CGAL %zu triangles = %.3f (target <= 0.85)%s",
                   variant, r->first.triangles, g.first.faces_in_domain, ratio, g.first.capped ? " [CGAL capped]" : "");
-    v.check(ratio <= 0.85, buf);
+    if (off == 0)
+      Verdicts::info(buf);  // (the target is for off-centers, as Triangle's figure is)
+    else
+      v.check(ratio <= 0.85, buf);
     std::snprintf(buf, sizeof buf,
                   "(b) holes-polyline, 30 deg, no size bound, %s: gq smallest angle (non-exempt) %.4f (report), %.4f "
                   "(recomputed), %zu exempt, %zu unrefined (target >= 30)",
@@ -813,7 +824,7 @@ void print_verdicts(const std::vector<Row>& rows, const std::vector<Group>& grou
     if (gq_ok(r) && r.first.budget_hit) {
       const Group& g = groups[r.group];
       std::snprintf(buf, sizeof buf, "gq hit the Steiner budget on %s, %s deg, %s, %s", g.in->name,
-                    angles()[g.angle].label, name_of(r.size), r.off ? "off-centers" : "circumcenters");
+                    angles()[g.angle].label, name_of(r.size), variant_name(r.variant));
       Verdicts::info(buf);
     }
   std::printf("\n%d passed, %d failed\n", v.pass, v.fail);
@@ -881,12 +892,13 @@ int run(const Options& o) {
         for (const Size s : {Size::none, Size::area, Size::edge}) {
           if ((s != Size::none) != sized) continue;
           if (!o.size.empty() && o.size != name_of(s)) continue;
-          for (const bool off : {false, true}) {
-            if (!o.variant.empty() && o.variant != (off ? "off" : "cc")) continue;
+          for (const int variant : {0, 1, 2}) {
+            if (!o.variant.empty() && o.variant != variant_key(variant)) continue;
+            if (o.variant.empty() && variant == 2 && sized) continue;
             Row r;
             r.group = groups.size() - 1;
             r.size = s;
-            r.off = off;
+            r.variant = variant;
             mine.push_back(rows.size());
             rows.push_back(std::move(r));
           }
@@ -985,7 +997,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: %s [--target-triangles N] [--side-target N] [--reps R] [--case NAME] [--angle 20.7|30|33|34] "
-                   "[--size none|area|edge] [--variant cc|off] [--impl gq|cgal] [--area A] [--edge S] [--seed S] "
+                   "[--size none|area|edge] [--variant cc|off|fewest] [--impl gq|cgal] [--area A] [--edge S] [--seed S] "
                    "[--cap N] [--cap-unsized N] [--no-check] [--wall]\n"
                    "cases: holes-polyline lake-like square\n",
                    argv[0]);
@@ -994,9 +1006,10 @@ int main(int argc, char** argv) {
   }
   const bool bad_impl = !opt.impl.empty() && opt.impl != "gq" && opt.impl != "cgal";
   const bool bad_size = !opt.size.empty() && opt.size != "none" && opt.size != "area" && opt.size != "edge";
-  const bool bad_variant = !opt.variant.empty() && opt.variant != "cc" && opt.variant != "off";
+  const bool bad_variant = !opt.variant.empty() && opt.variant != "cc" && opt.variant != "off" &&
+                           opt.variant != "fewest";
   if (bad_impl || bad_size || bad_variant) {
-    std::fprintf(stderr, "gq_bench_refine: --impl takes gq or cgal, --size none, area or edge, --variant cc or off\n");
+    std::fprintf(stderr, "gq_bench_refine: --impl takes gq or cgal, --size none, area or edge, --variant cc, off or fewest\n");
     return 2;
   }
   try {

@@ -14,7 +14,8 @@
 //   4. every exempt triangle is kept, its corner is a protected corner (report.corners) under 60
 //      degrees, and it has a vertex on two different segments through that corner;
 //   5. unrefined triangles only where the budget ran out (within 2: a split in thirds adds two) or for
-//      edge_floor / not_representable / no_segment_split (the last only with split_segments = false);
+//      edge_floor / not_representable / no_segment_split (the last only with split_segments = false),
+//      or angle_unreachable above 30 degrees for a triangle whose smallest angle is at least 30 (exact);
 //   6. inserted + split_vertices <= max_steiner.
 // Any exception from build() other than gq::InputError, and any exception at all from rounding,
 // classification or refine(), is a finding.
@@ -25,7 +26,7 @@
 //             bits 1-2 hole (0 none, 1 a seed between two points, 2 an inner square with a seed,
 //             3 none), bit 3 a frame (box around everything), bit 4 a region seed with an area bound
 //   6 quality: bits 0-2 angle from {30, 20, 25, 33, 34, 0}, bit 3 off-centers, bit 4 no segment
-//             splits, bit 5 a global max_area
+//             splits, bit 5 a global max_area, bit 6 coarsening, bit 7 the worst-shape order
 //   7 area exponents (low nibble global, high nibble region)   8-9 budget: 2000 - (u16 % 2001)
 //   10, 11 the points the hole / region seeds are placed between   12 inner square size, frame margin
 // Mode (byte 0, modulo 10):
@@ -81,6 +82,7 @@ const char* reason_name(gq::UnrefinedTriangle::Reason r) {
     case gq::UnrefinedTriangle::Reason::edge_floor: return "edge_floor";
     case gq::UnrefinedTriangle::Reason::no_segment_split: return "no_segment_split";
     case gq::UnrefinedTriangle::Reason::not_representable: return "not_representable";
+    case gq::UnrefinedTriangle::Reason::angle_unreachable: return "angle_unreachable";
   }
   return "?";
 }
@@ -104,9 +106,11 @@ void print_case(const Case& k) {
   for (const Point2& h : k.domain.holes) std::fprintf(stderr, "  hole {%a, %a}\n", h.x, h.y);
   for (const gq::RegionSeed& r : k.domain.regions)
     std::fprintf(stderr, "  region {%a, %a} attribute %g max_area %a\n", r.point.x, r.point.y, r.attribute, r.max_area);
-  std::fprintf(stderr, "quality: min_angle %g, max_area %a, off_centers %d, split_segments %d, max_steiner %zu\n",
+  std::fprintf(stderr,
+               "quality: min_angle %g, max_area %a, off_centers %d, split_segments %d, max_steiner %zu, coarsen %d, "
+               "order %d\n",
                k.quality.min_angle, k.quality.max_area, k.quality.off_centers ? 1 : 0, k.quality.split_segments ? 1 : 0,
-               k.quality.max_steiner);
+               k.quality.max_steiner, k.quality.coarsen ? 1 : 0, static_cast<int>(k.quality.order));
 }
 
 [[noreturn]] void fail(const Case& k, const char* what, const std::string& detail) {
@@ -426,7 +430,10 @@ void check_refined(const Case& k, const gq::Triangulation& tr, const gq::RefineR
     using Reason = gq::UnrefinedTriangle::Reason;
     const bool ok = u.reason == Reason::edge_floor || u.reason == Reason::not_representable ||
                     (u.reason == Reason::no_segment_split && !q.split_segments) ||
-                    (u.reason == Reason::steiner_budget && budget_hit);
+                    (u.reason == Reason::steiner_budget && budget_hit) ||
+                    (u.reason == Reason::angle_unreachable && q.min_angle > 30.0 &&
+                     at_least_30_exact(tr.point(tr.vertex(3 * u.triangle)), tr.point(tr.vertex(3 * u.triangle + 1)),
+                                       tr.point(tr.vertex(3 * u.triangle + 2))));
     if (!ok)
       fail(k, "a triangle left unrefined for no good reason",
            describe_triangle(tr, u.triangle) + ", reason " + reason_name(u.reason) + ", added " + std::to_string(added) +
@@ -501,6 +508,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   q.min_angle = angles[(quality_byte & 7) % 6];
   q.off_centers = (quality_byte & 0x08) != 0;
   q.split_segments = (quality_byte & 0x10) == 0;
+  q.coarsen = (quality_byte & 0x40) != 0;
+  if ((quality_byte & 0x80) != 0) q.order = gq::RefineOrder::worst_shape;
   if ((quality_byte & 0x20) != 0) q.max_area = std::ldexp(box.area(), -2 - (area_byte & 15));
   if (!(q.max_area >= 0) || !std::isfinite(q.max_area)) q.max_area = 0;
   for (gq::RegionSeed& r : k.domain.regions)

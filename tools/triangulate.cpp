@@ -66,6 +66,7 @@ struct Switches {
   std::size_t max_steiner = 0;
   bool no_boundary_steiner = false;  // -Y
   bool off_centers = false;  // --offcenters
+  bool coarsen = false;      // --coarsen
   double min_edge = 0.0;     // --min-edge X
   std::string size_spec;     // -u SPEC / --size SPEC: a size function (expression or background .node)
   std::string svg, vtk, msh, obj;
@@ -109,6 +110,8 @@ bool parse(const std::vector<std::string_view>& args, Switches& sw) {
         if (!value(sw.size_spec)) return false;
       } else if (name == "offcenters") {
         sw.off_centers = true;
+      } else if (name == "coarsen") {
+        sw.coarsen = true;
       } else if (name == "min-edge") {
         std::string v;
         if (!value(v)) return false;
@@ -257,12 +260,12 @@ std::string format_number(double x) {
 }
 
 std::string unrefined_summary(const RefineReport& r) {
-  std::size_t n[4] = {};
+  std::size_t n[5] = {};
   for (const auto& u : r.unrefined) ++n[static_cast<int>(u.reason)];
-  static const char* names[4] = {"Steiner point budget", "edge length floor", "no Steiner points on segments",
-                                 "point not representable"};
+  static const char* names[5] = {"Steiner point budget", "edge length floor", "no Steiner points on segments",
+                                 "point not representable", "angle bound (refinement would run away)"};
   std::string out;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 5; ++i) {
     if (n[i] == 0) continue;
     if (!out.empty()) out += ", ";
     out += std::to_string(n[i]) + " by the " + names[i];
@@ -276,6 +279,7 @@ void print_refinement(std::ostream& os, const RefineReport& r, const io::MeshDat
      << "    Circumcenters inserted: " << r.inserted << "\n"
      << "    Vertices added on segments: " << r.split_vertices << "\n"
      << "    Circumcenters deleted near new segment vertices: " << r.deleted << "\n";
+  if (r.coarsened > 0) os << "    Free vertices removed by coarsening: " << r.coarsened << "\n";
   if (r.hull_segments > 0) os << "    Convex hull edges made segments: " << r.hull_segments << "\n";
   os << "    h (the paper's bound from the input): " << r.h << ", edge length floor: " << r.min_edge << "\n"
      << "    Input corners under 60 degrees (protected): " << r.corners.size() << "\n"
@@ -369,6 +373,7 @@ std::string triangulate_help() {
          "             the input has a corner under 60 degrees    -a[area]  maximum triangle area (without a\n"
          "             number: the .poly's regional limits)    -S<n>  at most n Steiner points\n"
          "    -Y  no Steiner points on segments    --offcenters  Ungor's off-centers (fewer triangles)\n"
+         "    --coarsen  remove the free vertices the bounds do not need (fewer triangles)\n"
          "    --min-edge X  create no edge shorter than X\n"
          "    -u SPEC, --size SPEC  a size function: no circumradius above SPEC at the circumcenter, SPEC an\n"
          "             expression in x and y (\"0.01 + 0.1 * hypot(x, y)\") or a background FILE.node whose first\n"
@@ -532,6 +537,7 @@ int run_triangulate(const std::vector<std::string_view>& args) {
     if (sw.steiner_limit) q.max_steiner = sw.max_steiner;
     q.split_segments = !sw.no_boundary_steiner;
     q.off_centers = sw.off_centers;
+    q.coarsen = sw.coarsen;
     q.min_edge = sw.min_edge;
     q.size = size_function;
     const bool refine_bar = !sw.quiet && isatty(2) != 0;

@@ -176,6 +176,16 @@ class Refiner {
   void refine_triangle(const Entry& e);
   bool split_edge(CornerId k, const Entry& e);
   void delete_near(VertexId s, double l);
+  std::size_t coarsen();
+  bool changed_pass() const;
+  void work_off_queue();
+  Entry pop();
+  // Off-centers are placed for the angle theta' whose half-angle cotangent is 0.95 of theta's.
+  void set_off_bound() {
+    if (!bound_) return;
+    const double half = bound_->degrees() * (3.14159265358979323846 / 360.0);
+    off_bound_.emplace(std::min(60.0, std::atan(std::tan(half) / 0.95) * (360.0 / 3.14159265358979323846)));
+  }
   void give_up(const Entry& e, Reason why);
   bool current(const Entry& e) const;
   std::array<VertexId, 3> vertices(TriangleId t) const {
@@ -217,10 +227,27 @@ class Refiner {
   const QualityOptions& opt_;
   RefineReport& rep_;
   std::optional<AngleBound> bound_;
+  std::optional<AngleBound> off_bound_;  // where off-centers are placed (a little above bound_)
+  bool worst_first_ = false;             // RefineOrder::worst_shape in effect
+  // Above 30 degrees, the second phase: the mesh the first (30 degrees) left, and per vertex of it
+  // the shortest edge at it; a triangle's scale is the least of those at the vertices of the
+  // first-phase triangle holding its centroid.
+  bool phase_two_ = false;
+  std::optional<Triangulation> phase_one_;
+  std::vector<double> scale_;
+  TriangleId scale_hint_ = no_index;
+  double scale_at(const Point2& p) {
+    const TriangleId t = phase_one_->locate(p, scale_hint_);
+    if (t == no_index) return INFINITY;
+    scale_hint_ = t;
+    return std::min({scale_[phase_one_->vertex(3 * t)], scale_[phase_one_->vertex(3 * t + 1)],
+                     scale_[phase_one_->vertex(3 * t + 2)]});
+  }
   std::vector<RegionClass> classes_;
   std::vector<std::uint32_t> cls_;  // per slot: region class, or no_index (not kept)
   std::vector<TriangleId> log_;
-  BucketQueue queue_;
+  BucketQueue queue_;        // the failing triangles (worst_first_: those failing on size only)
+  BucketQueue shape_queue_;  // worst_first_: those failing on shape, by circumradius / shortest edge
   std::vector<Corner> corners_;
   std::vector<std::uint8_t> apex_;  // per vertex: a protected corner
   std::map<std::array<VertexId, 3>, Reason> given_up_;  // sorted vertex triples
@@ -424,16 +451,24 @@ void Refiner::grade(TriangleId t) {
   if (cls_of(t) == no_index) return;
   const auto v = vertices(t);
   const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &c = tr_.point(v[2]);
-  bool fail = fails_shape(a, b, c) && !exempt_corner(t);
-  if (!fail) fail = fails_size(t, a, b, c);
-  if (!fail) return;
-  auto sorted = v;
-  std::sort(sorted.begin(), sorted.end());
-  if (given_up_.count(sorted) != 0) return;
+  const bool shape = fails_shape(a, b, c) && !exempt_corner(t);
+  if (!shape && !fails_size(t, a, b, c)) return;
+  if (!given_up_.empty()) {
+    auto sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    if (given_up_.count(sorted) != 0) return;
+  }
   double r = 0;
   (void)circumcenter_plain(a, b, c, r);
+  if (worst_first_ && shape) {
+    const double l = std::min({distance(a, b), distance(b, c), distance(c, a)});
+    shape_queue_.push({r / l, t, v});  // (a NaN or infinite ratio goes first or last; either terminates)
+    return;
+  }
   queue_.push({r, t, v});
 }
+
+Entry Refiner::pop() { return shape_queue_.empty() ? queue_.pop() : shape_queue_.pop(); }
 
 void Refiner::grade_changed() {
   // A slot may be written several times by one operation: grade each once, in slot order.
@@ -468,7 +503,7 @@ void Refiner::refine_triangle(const Entry& e) {
     target = plain;
   } else {
     try {
-      target = opt_.off_centers && bound_ ? off_center(tri, *bound_).point : circumcenter(tri).point;
+      target = opt_.off_centers && bound_ ? off_center(tri, *off_bound_).point : circumcenter(tri).point;
     } catch (const Error&) {
       give_up(e, Reason::not_representable);
       return;
@@ -477,6 +512,13 @@ void Refiner::refine_triangle(const Entry& e) {
   const double r = use_plain ? rr : distance(target, a);
   if (!(r >= floor_)) {
     give_up(e, Reason::edge_floor);
+    return;
+  }
+  // The second phase leaves a triangle that is small for its place in the first phase's mesh, has
+  // its smallest angle at least 30 degrees and fails on shape only.
+  if (phase_two_ && rr < scale_at({(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3}) / 4 &&
+      !smallest_angle_below(tri, AngleBound(30.0)) && !fails_size(e.t, a, b, c)) {
+    give_up(e, Reason::angle_unreachable);
     return;
   }
   // Travel from a vertex whose wedge holds the target strictly, so that the sight line starts into
@@ -710,6 +752,72 @@ void Refiner::delete_near(VertexId s, double l) {
   }
 }
 
+// Whether every kept triangle the last operation made passes.
+bool Refiner::changed_pass() const {
+  for (const TriangleId u : log_) {
+    if (cls_of(u) == no_index || !tr_.is_real(u)) continue;
+    const auto v = vertices(u);
+    const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &c = tr_.point(v[2]);
+    if ((fails_shape(a, b, c) && !exempt_corner(u)) || fails_size(u, a, b, c)) return false;
+  }
+  return true;
+}
+
+// One coarsening pass: each free vertex (of those there now) is removed, and put back unless every
+// triangle the removal made passes. Returns the number removed.
+std::size_t Refiner::coarsen() {
+  std::size_t removed = 0;
+  const auto n = static_cast<VertexId>(tr_.vertex_count());
+  for (VertexId v = 0; v < n; ++v) {
+    if (opt_.progress && v % 4096 == 4095 && !opt_.progress(1.0))
+      throw Cancelled("refine: cancelled by the progress callback");
+    if (!tr_.is_live(v) || tr_.kind(v) != VertexKind::free) continue;
+    const std::uint32_t cls = cls_of(tr_.corner_of(v) / 3);
+    const Point2 p = tr_.point(v);
+    log_.clear();
+    try {
+      tr_.remove(v);
+    } catch (const Error&) {
+      log_.clear();
+      continue;
+    }
+    tag_changed(cls);
+    if (changed_pass()) {
+      ++removed;
+      log_.clear();
+      continue;
+    }
+    // Put back: the same Delaunay triangulation again (up to the diagonals of cocircular points,
+    // whose triangles are graded again).
+    TriangleId near = no_index;
+    for (const TriangleId u : log_)
+      if (tr_.is_real(u)) {
+        near = u;
+        break;
+      }
+    log_.clear();
+    tr_.insert(p, near, VertexKind::free);
+    tag_changed(cls);
+    grade_changed();
+  }
+  return removed;
+}
+
+void Refiner::work_off_queue() {
+  while (!queue_.empty() || !shape_queue_.empty()) {
+    if (opt_.progress && ++steps_ % 1024 == 0) {
+      // The fraction done is not known in advance: report the share of the queue worked off.
+      const double f = static_cast<double>(added_) /
+                       static_cast<double>(added_ + queue_.size() + shape_queue_.size() + 1);
+      if (!opt_.progress(f)) throw Cancelled("refine: cancelled by the progress callback");
+    }
+    const Entry e = pop();
+    if (!current(e)) continue;
+    refine_triangle(e);
+    log_.clear();
+  }
+}
+
 void Refiner::finish() {
   // Crossings made by rerouted segments are exact: to doubles, as everything written must be. When
   // the rounding has to rebuild the mesh (slots change), each new triangle takes the region of the
@@ -798,7 +906,9 @@ void Refiner::run() {
   if (!(opt_.min_angle == 0 || (opt_.min_angle >= 1 && opt_.min_angle <= 34)))
     throw Error("refine: the angle bound must be 0 or from 1 to 34 degrees, not " + std::to_string(opt_.min_angle));
   if (!(opt_.max_area >= 0) || !(opt_.min_edge >= 0)) throw Error("refine: max_area and min_edge must be >= 0");
-  if (opt_.min_angle > 0) bound_.emplace(opt_.min_angle);
+  // Above 30 degrees the first phase refines to 30 (see QualityOptions::min_angle).
+  if (opt_.min_angle > 0) bound_.emplace(std::min(opt_.min_angle, 30.0));
+  worst_first_ = opt_.order == RefineOrder::worst_shape || (opt_.order == RefineOrder::automatic && opt_.off_centers);
   classify();
   struct Recording {
     Tr& tr;
@@ -844,17 +954,35 @@ void Refiner::run() {
   }
   floor_ = opt_.min_edge > 0 ? opt_.min_edge : std::max(rep_.h / 4096, std::ldexp(extent, -40));
   rep_.min_edge = floor_;
+  set_off_bound();
   for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) grade(t);
-  while (!queue_.empty()) {
-    if (opt_.progress && ++steps_ % 1024 == 0) {
-      // The fraction done is not known in advance: report the share of the queue worked off.
-      const double f = static_cast<double>(added_) / static_cast<double>(added_ + queue_.size() + 1);
-      if (!opt_.progress(f)) throw Cancelled("refine: cancelled by the progress callback");
+  work_off_queue();
+  if (bound_ && opt_.min_angle > bound_->degrees()) {
+    // The second phase: each vertex's scale is the shortest edge at it now.
+    scale_.assign(tr_.vertex_count(), INFINITY);
+    for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {
+      if (!tr_.is_real(t)) continue;
+      const auto v = vertices(t);
+      for (std::uint32_t i = 0; i < 3; ++i) {
+        const double l = distance(tr_.point(v[i]), tr_.point(v[(i + 1) % 3]));
+        scale_[v[i]] = std::min(scale_[v[i]], l);
+        scale_[v[(i + 1) % 3]] = std::min(scale_[v[(i + 1) % 3]], l);
+      }
     }
-    const Entry e = queue_.pop();
-    if (!current(e)) continue;
-    refine_triangle(e);
-    log_.clear();
+    phase_one_.emplace(tr_);
+    phase_two_ = true;
+    bound_.emplace(opt_.min_angle);
+    set_off_bound();
+    for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) grade(t);
+    work_off_queue();
+  }
+  if (opt_.coarsen) {
+    for (int pass = 0; pass < 4; ++pass) {
+      const std::size_t k = coarsen();
+      rep_.coarsened += k;
+      work_off_queue();
+      if (k == 0) break;
+    }
   }
   finish();
 }

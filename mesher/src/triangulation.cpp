@@ -764,10 +764,13 @@ CornerId Triangulation::find_edge(VertexId a, VertexId b) const {
   return no_index;
 }
 
-TriangleId Triangulation::locate(const Point2& p) const {
+TriangleId Triangulation::locate(const Point2& p) const { return locate(p, no_index); }
+
+TriangleId Triangulation::locate(const Point2& p, TriangleId near) const {
   if (!is_finite(p) || real_triangles_ == 0) return no_index;
+  const CornerId start = near < triangle_slots() && !is_free_slot(near) ? 3 * near : hint_;
   std::uint64_t rng = walk_rng_;  // a local copy: the walk only reads the triangulation
-  const Location loc = Impl::locate(*this, p, hint_, rng);
+  const Location loc = Impl::locate(*this, p, start, rng);
   return loc.kind == Location::outside ? no_index : loc.triangle;
 }
 

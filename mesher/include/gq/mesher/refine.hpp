@@ -4,7 +4,7 @@
 // Every kept triangle is graded: it passes when it is well-shaped (its smallest angle is at least
 // the bound, decided exactly by gq::smallest_angle_below) and well-sized (a size function, an area
 // bound, the region's area bound, a user test). The largest failing triangle (largest circumcircle)
-// is taken first: Travel from one of its vertices toward its circumcenter; if the circumcenter is
+// is taken first (or the skinniest, RefineOrder): Travel from one of its vertices toward its circumcenter; if the circumcenter is
 // reached it is inserted (a free vertex); if a constrained edge blocks the way, that edge is split
 // (in halves; in thirds when its length lies in [2 sqrt(3) h, 4 h], h computed from the input as the
 // paper defines it) and every free vertex closer to a new split vertex than the new edges are long
@@ -58,13 +58,26 @@ void add_curve(std::vector<Point2>& points, std::vector<std::array<std::uint32_t
                std::vector<CurvedSegment>& curved, std::size_t curve_index, const Curve& curve, double t0, double t1,
                std::size_t n, bool closed);
 
+/// The order refine() takes failing triangles in. Chew allows any order (the guarantee does not
+/// depend on it); the paper takes the largest first "for the look of the mesh".
+enum class RefineOrder {
+  automatic,             ///< largest_circumcircle with circumcenters, worst_shape with off-centers
+  largest_circumcircle,  ///< the paper's: the largest circumcircle first (to within 2^(1/8))
+  /// The skinniest first (largest circumradius over shortest edge, to within 2^(1/8)), then the
+  /// triangles that fail on size only, largest first. With off-centers this is the order that
+  /// gives the fewest triangles (Üngör's analysis; measured in bench/refine_bench.cpp).
+  worst_shape,
+};
+
 /// What refine() aims for and the limits it works within.
 struct QualityOptions {
   /// The smallest angle a triangle may have, in degrees: 0 for none, else in [1, 34] (gq::Error
-  /// otherwise). 30 is decided exactly. Chew's proof covers 30 degrees; up to 33 every measured
-  /// input finished, but at 34 some inputs refine on until the Steiner budget or the edge floor
-  /// stops them (bench/refine_bench.cpp: 7 of 24 configurations); the report then lists the
-  /// triangles left. Set max_steiner when asking for more than 33.
+  /// otherwise). 30 is decided exactly. Chew's proof covers 30 degrees. Above 30 refinement runs in
+  /// two phases: first to 30 degrees (which terminates), then to the bound, where a triangle that
+  /// fails on shape only and whose circumradius is under 1/16 of the shortest edge the first phase
+  /// left at its vertices (inherited by the vertices added since) is not refined further but
+  /// reported (UnrefinedTriangle::Reason::angle_unreachable): the bound cannot be met there
+  /// without refining on and on (which happens at 34 degrees near some boundaries).
   double min_angle = 30.0;
   /// > 0: triangles of larger area fail (Triangle's -a with a number).
   double max_area = 0.0;
@@ -78,10 +91,19 @@ struct QualityOptions {
   /// function. It must accept every small enough well-shaped triangle, or refinement goes on until
   /// the budget stops it.
   std::function<bool(const Point2& a, const Point2& b, const Point2& c)> too_big;
-  /// Insert Üngör's off-centers instead of circumcenters for skinny triangles. (Meant to give fewer
-  /// triangles at the same bound; measured so far it gives 1 to 15% more without a size bound and
-  /// the same with one: see docs/performance.md.)
+  /// Insert Üngör's off-centers instead of circumcenters for skinny triangles: the point on the
+  /// bisector of the shortest edge pq where the triangle with pq has its apex angle a little above
+  /// the bound (0.95 of the distance where it would be exactly the bound, so that rounding does not
+  /// leave the new triangle failing), or the circumcenter when that is nearer. Fewer triangles at
+  /// the same bound, with RefineOrder::worst_shape (the automatic order): see docs/performance.md.
   bool off_centers = false;
+  /// The order failing triangles are taken in.
+  RefineOrder order = RefineOrder::automatic;
+  /// After refinement, try removing each free vertex (in order of insertion): a removal is kept
+  /// when every triangle it changes passes (shape and size, decided as in refinement), else the
+  /// vertex is put back. Passes repeat while they remove vertices (at most 4). Fewer triangles at
+  /// the same bounds, for about the time of a second refinement.
+  bool coarsen = false;
   /// false (Triangle's -Y): no vertex is added on a segment; a triangle whose circumcenter lies
   /// beyond a segment is then left unrefined (reported).
   bool split_segments = true;
@@ -117,6 +139,7 @@ struct UnrefinedTriangle {
     edge_floor,      ///< the new edges would be shorter than the floor (for example a vertex one ulp from a segment)
     no_segment_split,  ///< the circumcenter lies beyond a segment and split_segments is false
     not_representable,  ///< the point to insert rounds onto a vertex or an edge it may not lie on
+    angle_unreachable,  ///< above 30 degrees: refining this triangle would run away (see min_angle)
   };
   TriangleId triangle = no_index;
   Reason reason = Reason::edge_floor;
@@ -128,6 +151,7 @@ struct RefineReport {
   std::size_t inserted = 0;   ///< circumcenters (or off-centers) inserted
   std::size_t split_vertices = 0;  ///< vertices added on segments
   std::size_t deleted = 0;    ///< free vertices deleted near new split vertices
+  std::size_t coarsened = 0;  ///< free vertices removed by QualityOptions::coarsen
   std::size_t hull_segments = 0;  ///< convex hull edges made constrained (a domain with convex_hull)
   /// The final round_to_doubles() of crossing vertices that refinement made (a rerouted split
   /// segment crossing another within an ulp or so); its merged vertices are no longer live.

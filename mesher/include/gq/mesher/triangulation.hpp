@@ -249,6 +249,8 @@ class Triangulation {
   /// The real triangle containing p (inside or on its boundary), or no_index when p lies outside
   /// the convex hull or there is no triangle. Exact; does not modify the triangulation.
   TriangleId locate(const Point2& p) const;
+  /// The same, walking from slot `near` (any slot; a near one makes the walk short).
+  TriangleId locate(const Point2& p, TriangleId near) const;
 
   /// The real triangles as vertex triples (counterclockwise), in slot order.
   std::vector<std::array<VertexId, 3>> triangles() const;
