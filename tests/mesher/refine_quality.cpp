@@ -118,6 +118,27 @@ Pslg sliver() {
   return p;
 }
 
+// The square [0, 10]^2 with round holes (regular polygons of 24 to 40 sides) and an open wavy
+// polyline across the middle: short boundary edges in a large domain, where 34 degrees runs away
+// without the second phase's stop.
+Pslg square_with_round_holes() {
+  Pslg p = closed_polygon({{0, 0}, {10, 0}, {10, 10}, {0, 10}});
+  const std::array<std::array<double, 4>, 5> holes = {
+      {{2.5, 2.5, 0.9, 40}, {7.0, 2.0, 0.5, 24}, {5.0, 8.3, 0.6, 32}, {2.0, 7.5, 0.45, 24}, {7.5, 7.5, 0.8, 36}}};
+  for (const auto& h : holes) {
+    const Pslg hole = transformed(regular_polygon(static_cast<int>(h[3]), h[2]), 1.0, h[0], h[1]);
+    p = append(p, hole, true);
+    p.holes.push_back({h[0], h[1]});
+  }
+  const auto first = static_cast<std::uint32_t>(p.points.size());
+  for (int i = 0; i <= 20; ++i) {
+    const double x = 0.5 + 0.45 * i;
+    p.points.push_back({x, 5 + 0.35 * std::sin(2 * std::numbers::pi * x / 3.3)});
+    if (i > 0) p.segments.push_back({first + static_cast<std::uint32_t>(i) - 1, first + static_cast<std::uint32_t>(i)});
+  }
+  return p;
+}
+
 // Nested regions with their own area limits: an outer square and an inner one.
 Pslg nested_regions() {
   Pslg p = append(closed_polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}}), closed_polygon({{1, 1}, {3, 1}, {3, 3}, {1, 3}}));
@@ -277,6 +298,75 @@ BOOST_AUTO_TEST_CASE(other_angle_bounds_and_off_centers) {
   bad.min_angle = 35;
   Triangulation tr = Triangulation::build(p.points, p.segments);
   BOOST_CHECK_THROW(refine(tr, classify_domain(tr, {}), bad), Error);
+}
+
+// Every order, with and without off-centers and coarsening: the same rules on the output; the
+// report's counts add up (the live free vertices are those inserted less those deleted and
+// coarsened away); coarsening never leaves more triangles and removes some somewhere.
+BOOST_AUTO_TEST_CASE(orders_off_centers_and_coarsening) {
+  const std::vector<std::pair<std::string, Pslg>> inputs = {
+      {"square with a hole", square_with_hole()}, {"comb", comb()}, {"nested regions", nested_regions()},
+      {"star", star()}, {"round holes", square_with_round_holes()}};
+  std::size_t coarsened = 0;
+  for (const auto& [name, p] : inputs)
+    for (const RefineOrder order : {RefineOrder::automatic, RefineOrder::largest_circumcircle, RefineOrder::worst_shape})
+      for (const bool off : {false, true}) {
+        std::size_t without = 0;
+        for (const bool coarsen : {false, true}) {
+          QualityOptions q;
+          q.order = order;
+          q.off_centers = off;
+          q.coarsen = coarsen;
+          const Refined r = mesh(p, q);
+          const std::string what = name + ", order " + std::to_string(static_cast<int>(order)) +
+                                   (off ? ", off-centers" : "") + (coarsen ? ", coarsen" : "");
+          check_quality(r, p, 30.0, what);
+          std::size_t free = 0;
+          for (VertexId v = 0; v < r.tr.vertex_count(); ++v) free += r.tr.is_live(v) && r.tr.kind(v) == VertexKind::free;
+          BOOST_TEST(free + r.report.deleted + r.report.coarsened == r.report.inserted, what);
+          if (!coarsen) {
+            BOOST_TEST(r.report.coarsened == 0u, what);
+            without = r.report.domain.kept;
+          } else {
+            BOOST_TEST(r.report.domain.kept <= without, what);
+            coarsened += r.report.coarsened;
+          }
+        }
+      }
+  BOOST_TEST(coarsened > 0u);
+}
+
+// Above 30 degrees: 34 on round holes terminates well inside a generous budget; whatever is left
+// below 34 degrees is reported as angle_unreachable and is at least 30 degrees (exactly), and every
+// other kept triangle is at least 34.
+BOOST_AUTO_TEST_CASE(above_30_degrees_reports_rather_than_runs_away) {
+  const Pslg p = square_with_round_holes();
+  for (const bool off : {false, true}) {
+    QualityOptions q;
+    q.min_angle = 34;
+    q.off_centers = off;
+    q.max_steiner = 200000;
+    const Refined r = mesh(p, q);
+    const std::string what = off ? "off-centers" : "circumcenters";
+    BOOST_TEST(check_valid(r.tr, what));
+    BOOST_TEST(r.report.inserted + r.report.split_vertices < 20000u, what);
+    std::set<TriangleId> left;
+    for (const UnrefinedTriangle& u : r.report.unrefined) {
+      BOOST_TEST((u.reason == UnrefinedTriangle::Reason::angle_unreachable), what);
+      const Point2 a = r.tr.point(r.tr.vertex(3 * u.triangle)), b = r.tr.point(r.tr.vertex(3 * u.triangle + 1)),
+                   c = r.tr.point(r.tr.vertex(3 * u.triangle + 2));
+      BOOST_TEST(q_at_least_30(a, b, c), what << ": unrefined triangle below 30 degrees");
+      left.insert(u.triangle);
+    }
+    BOOST_TEST(left.size() * 100 <= r.report.domain.kept, what << ": " << left.size() << " left");
+    std::size_t below = 0;
+    for (TriangleId t = 0; t < r.tr.triangle_slots(); ++t) {
+      if (!r.report.domain.is_inside(t) || left.count(t) != 0) continue;
+      const Point2 a = r.tr.point(r.tr.vertex(3 * t)), b = r.tr.point(r.tr.vertex(3 * t + 1)), c = r.tr.point(r.tr.vertex(3 * t + 2));
+      below += smallest_angle(a, b, c) < 34 - 1e-9 ? 1u : 0u;
+    }
+    BOOST_TEST(below == 0u, what);
+  }
 }
 
 // Curved boundaries: a disk with a round hole, each circle given as a few segments that stand for
