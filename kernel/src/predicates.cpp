@@ -239,31 +239,26 @@ Sign angle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2
 
 namespace {
 
-// The whole test in doubles, with a bound on its rounding error: uncertain unless the shortest edge
-// is shorter than the others by a clear margin (so that it is the one the exact test would take),
-// every square lies well inside the range of doubles, and the value clears its error bound. For
-// the vertex q facing the shortest edge pr: below iff s2 |pq|^2 |qr|^2 - cross^2 > 0.
+// The whole test in doubles, with a bound on its rounding error: uncertain unless every square lies
+// well inside the range of doubles and the value clears its error bound. For the vertex q facing
+// the shortest edge pr: below iff s2 |pq|^2 |qr|^2 - cross^2 > 0. |pq|^2 |qr|^2 is the largest of
+// the three products of two squared edge lengths (the shortest edge is in none of the others), so
+// no edge has to be told apart: a near tie (isosceles triangles, which refinement makes all the
+// time) costs nothing. Each computed squared length is within a relative 4 eps of the exact one,
+// each product of two within 9 eps, so their maximum is within 9 eps of the exact maximum, and
+// the product with s2 within 10 eps: the 16 eps below covers it.
 UncertainSign angle_filter(const Point2& a, const Point2& b, const Point2& c, double s2) noexcept {
   const double abx = b.x - a.x, aby = b.y - a.y, bcx = c.x - b.x, bcy = c.y - b.y, cax = a.x - c.x, cay = a.y - c.y;
   const double lab = abx * abx + aby * aby, lbc = bcx * bcx + bcy * bcy, lca = cax * cax + cay * cay;
   // Within [2^-450, 2^450] every product below is a normal double (or NaN fails the tests).
   constexpr double lo = 0x1p-450, hi = 0x1p450;
   if (!(lab >= lo && lab <= hi && lbc >= lo && lbc <= hi && lca >= lo && lca <= hi)) return UncertainSign::uncertain;
-  double la, lb;  // the two longer edges' squared lengths
-  double shortest, second;
-  if (lab <= lbc && lab <= lca) {
-    shortest = lab, la = lbc, lb = lca, second = std::min(lbc, lca);
-  } else if (lbc <= lca) {
-    shortest = lbc, la = lab, lb = lca, second = std::min(lab, lca);
-  } else {
-    shortest = lca, la = lab, lb = lbc, second = std::min(lab, lbc);
-  }
-  if (!(shortest < second * (1 - 0x1p-30))) return UncertainSign::uncertain;
+  const double longer = std::max({lab * lbc, lbc * lca, lca * lab});
   // Twice the signed area, with Shewchuk's orient2d bound on its error.
   const double t1 = cax * bcy, t2 = cay * bcx;  // (a - c) x (b - c) = -(c - a) x (b - c)... up to sign
   const double cross = t1 - t2;
   const double cross_err = 4 * DBL_EPSILON * (std::fabs(t1) + std::fabs(t2));
-  const double product = s2 * la * lb, cross2 = cross * cross;
+  const double product = s2 * longer, cross2 = cross * cross;
   const double value = product - cross2;
   const double err = 16 * DBL_EPSILON * product + (2 * std::fabs(cross) + cross_err) * cross_err + 4 * DBL_EPSILON * cross2;
   return sign_beyond(value, err);

@@ -13,6 +13,8 @@
 #include <gq/kernel/number_types.hpp>
 #include <gq/kernel/predicates.hpp>
 
+#include "detail/triangulation_impl.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -45,6 +47,7 @@ struct Entry {
   double key;
   TriangleId t;
   std::array<VertexId, 3> v;
+  std::uint32_t where = 0;  // the circumcenter's index along a Hilbert curve over the mesh's box
 };
 
 // The queue: largest circumcircle first, to within a factor 2^(1/8). A bucket per eighth of an
@@ -66,10 +69,17 @@ class BucketQueue {
   Entry pop() {
     while (buckets_[top_].head == buckets_[top_].items.size()) --top_;
     Bucket& q = buckets_[top_];
+    if (q.head == q.sorted) {
+      // What has come in since the last sort, along the curve: consecutive triangles lie close
+      // together, so their slots and points are mostly in cache.
+      std::sort(q.items.begin() + static_cast<std::ptrdiff_t>(q.head), q.items.end(),
+                [](const Entry& x, const Entry& y) { return x.where < y.where; });
+      q.sorted = q.items.size();
+    }
     const Entry e = q.items[q.head++];
     if (q.head == q.items.size()) {
       q.items.clear();
-      q.head = 0;
+      q.head = q.sorted = 0;
     }
     --size_;
     return e;
@@ -78,7 +88,7 @@ class BucketQueue {
  private:
   struct Bucket {
     std::vector<Entry> items;
-    std::size_t head = 0;
+    std::size_t head = 0, sorted = 0;  // items before `sorted` are in curve order from head on
   };
   static std::size_t bucket(double r) {
     if (!(r > 0)) return 0;
@@ -246,6 +256,15 @@ class Refiner {
   std::vector<RegionClass> classes_;
   std::vector<std::uint32_t> cls_;  // per slot: region class, or no_index (not kept)
   std::vector<TriangleId> log_;
+  // The Hilbert curve index of a point, over the box of the mesh's vertices (outside: clamped).
+  double box_x_ = 0, box_y_ = 0, box_scale_ = 0;
+  std::uint32_t curve_index(const Point2& p) const {
+    auto cell = [this](double v, double lo) {
+      const double c = (v - lo) * box_scale_;
+      return c > 0 ? static_cast<std::uint32_t>(std::min(c, 65535.0)) : 0u;  // (NaN: 0)
+    };
+    return hilbert_cell_index(cell(p.x, box_x_), cell(p.y, box_y_));
+  }
   BucketQueue queue_;        // the failing triangles (worst_first_: those failing on size only)
   BucketQueue shape_queue_;  // worst_first_: those failing on shape, by circumradius / shortest edge
   std::vector<Corner> corners_;
@@ -459,13 +478,14 @@ void Refiner::grade(TriangleId t) {
     if (given_up_.count(sorted) != 0) return;
   }
   double r = 0;
-  (void)circumcenter_plain(a, b, c, r);
+  const Point2 center = circumcenter_plain(a, b, c, r);
+  const std::uint32_t where = curve_index(center);
   if (worst_first_ && shape) {
     const double l = std::min({distance(a, b), distance(b, c), distance(c, a)});
-    shape_queue_.push({r / l, t, v});  // (a NaN or infinite ratio goes first or last; either terminates)
+    shape_queue_.push({r / l, t, v, where});  // (a NaN or infinite ratio goes first or last; either terminates)
     return;
   }
-  queue_.push({r, t, v});
+  queue_.push({r, t, v, where});
 }
 
 Entry Refiner::pop() { return shape_queue_.empty() ? queue_.pop() : shape_queue_.pop(); }
@@ -949,8 +969,14 @@ void Refiner::run() {
       hi_x = std::max(hi_x, p.x);
       hi_y = std::max(hi_y, p.y);
     }
-    if (lo_x <= hi_x)
+    if (lo_x <= hi_x) {
       extent = std::max({hi_x - lo_x, hi_y - lo_y, std::fabs(lo_x), std::fabs(hi_x), std::fabs(lo_y), std::fabs(hi_y)});
+      box_x_ = lo_x;
+      box_y_ = lo_y;
+      const double side = std::max(hi_x / 2 - lo_x / 2, hi_y / 2 - lo_y / 2);  // (half: no overflow)
+      box_scale_ = side > 0 ? 32767.5 / side : 0.0;
+      if (!std::isfinite(box_scale_)) box_scale_ = 0.0;  // (a box of subnormal size: one cell)
+    }
   }
   floor_ = opt_.min_edge > 0 ? opt_.min_edge : std::max(rep_.h / 4096, std::ldexp(extent, -40));
   rep_.min_edge = floor_;

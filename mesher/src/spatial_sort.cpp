@@ -174,6 +174,10 @@ void radix_sort_by_rounds(std::vector<std::uint64_t>& keys, std::vector<std::uin
 
 }  // namespace
 
+std::uint32_t hilbert_cell_index(std::uint32_t x, std::uint32_t y) {
+  return static_cast<std::uint32_t>(hilbert_index(x & 0xffffu, y & 0xffffu));
+}
+
 std::vector<std::uint32_t> spatial_order(std::span<const Point2> points, std::uint64_t seed, unsigned threads) {
   const std::size_t n = points.size();
   std::vector<std::uint32_t> order(n);

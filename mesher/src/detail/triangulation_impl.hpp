@@ -169,6 +169,9 @@ inline std::uint32_t next_random(std::uint64_t& state) noexcept {
   return static_cast<std::uint32_t>(state >> 32);
 }
 
+// The index of cell (x, y) of the 2^16 x 2^16 grid along the Hilbert curve (spatial_sort.cpp).
+std::uint32_t hilbert_cell_index(std::uint32_t x, std::uint32_t y);
+
 // Spatial order for batch insertion (spatial_sort.cpp): a permutation of 0 .. points.size() - 1,
 // rounds of a biased randomized insertion order, Hilbert-curve order inside each round.
 // threads >= 2: on two threads for large inputs (the same permutation).
