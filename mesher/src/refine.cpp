@@ -189,6 +189,7 @@ class Refiner {
   std::size_t coarsen();
   bool changed_pass() const;
   void work_off_queue();
+  void reserve_for_area_bounds();
   Entry pop();
   // Off-centers are placed for the angle theta' whose half-angle cotangent is 0.95 of theta's.
   void set_off_bound() {
@@ -823,6 +824,29 @@ std::size_t Refiner::coarsen() {
   return removed;
 }
 
+// With area bounds the final size is known roughly (a refined triangle has about half its bound's
+// area): room for it up front, so that the arrays grow without copies (capped at 2^24 triangles,
+// and by the Steiner budget).
+void Refiner::reserve_for_area_bounds() {
+  double expected = 0;
+  for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {
+    const std::uint32_t c = cls_of(t);
+    if (c == no_index) continue;
+    double bound = opt_.max_area > 0 ? opt_.max_area : INFINITY;
+    if (opt_.region_areas && classes_[c].max_area > 0) bound = std::min(bound, classes_[c].max_area);
+    if (!std::isfinite(bound)) continue;
+    const auto v = vertices(t);
+    const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &p = tr_.point(v[2]);
+    expected += std::fabs((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / bound;  // 2 area / bound
+  }
+  const double budget = opt_.max_steiner < (std::size_t{1} << 24) ? 2.0 * static_cast<double>(opt_.max_steiner) : INFINITY;
+  const double more = std::min({expected * 1.125, budget, 16777216.0});
+  if (!(more >= 1024)) return;
+  const auto triangles = static_cast<std::size_t>(more);
+  tr_.reserve(triangles / 2, triangles);
+  cls_.reserve(tr_.triangle_slots() + triangles);
+}
+
 void Refiner::work_off_queue() {
   while (!queue_.empty() || !shape_queue_.empty()) {
     if (opt_.progress && ++steps_ % 1024 == 0) {
@@ -981,6 +1005,7 @@ void Refiner::run() {
   floor_ = opt_.min_edge > 0 ? opt_.min_edge : std::max(rep_.h / 4096, std::ldexp(extent, -40));
   rep_.min_edge = floor_;
   set_off_bound();
+  reserve_for_area_bounds();
   for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) grade(t);
   work_off_queue();
   if (bound_ && opt_.min_angle > bound_->degrees()) {

@@ -764,6 +764,15 @@ CornerId Triangulation::find_edge(VertexId a, VertexId b) const {
   return no_index;
 }
 
+void Triangulation::reserve(std::size_t more_vertices, std::size_t more_triangles) {
+  points_.reserve(points_.size() + more_vertices);
+  kinds_.reserve(kinds_.size() + more_vertices);
+  vertex_corner_.reserve(vertex_corner_.size() + more_vertices);
+  tv_.reserve(tv_.size() + 3 * more_triangles);
+  opp_.reserve(opp_.size() + 3 * more_triangles);
+  if (!edge_label_.empty()) edge_label_.reserve(edge_label_.size() + 3 * more_triangles);
+}
+
 TriangleId Triangulation::locate(const Point2& p) const { return locate(p, no_index); }
 
 TriangleId Triangulation::locate(const Point2& p, TriangleId near) const {

@@ -246,6 +246,10 @@ class Triangulation {
   /// The endpoints a segment was inserted with.
   std::array<VertexId, 2> segment_endpoints(SegmentId s) const;
 
+  /// Room for this many more vertices and triangle slots without reallocation (a hint: refinement
+  /// that knows roughly how large the mesh will be).
+  void reserve(std::size_t more_vertices, std::size_t more_triangles);
+
   /// The real triangle containing p (inside or on its boundary), or no_index when p lies outside
   /// the convex hull or there is no triangle. Exact; does not modify the triangulation.
   TriangleId locate(const Point2& p) const;
