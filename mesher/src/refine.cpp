@@ -57,6 +57,9 @@ struct Entry {
 // triangles go first, for the look of the mesh.
 class BucketQueue {
  public:
+  /// along_curve: each bucket is taken in the order of Entry::where (see pop()), else first in,
+  /// first out.
+  explicit BucketQueue(bool along_curve) : along_curve_(along_curve) {}
   void push(const Entry& e) {
     const std::size_t b = bucket(e.key);
     if (b >= buckets_.size()) buckets_.resize(b + 1);
@@ -69,7 +72,7 @@ class BucketQueue {
   Entry pop() {
     while (buckets_[top_].head == buckets_[top_].items.size()) --top_;
     Bucket& q = buckets_[top_];
-    if (q.head == q.sorted) {
+    if (along_curve_ && q.head == q.sorted) {
       // What has come in since the last sort, along the curve: consecutive triangles lie close
       // together, so their slots and points are mostly in cache.
       std::sort(q.items.begin() + static_cast<std::ptrdiff_t>(q.head), q.items.end(),
@@ -100,6 +103,7 @@ class BucketQueue {
   }
   std::vector<Bucket> buckets_;
   std::size_t top_ = 0, size_ = 0;
+  bool along_curve_;
 };
 
 // A protected corner: two segments meeting at input vertex `apex` at under 60 degrees.
@@ -266,8 +270,11 @@ class Refiner {
     };
     return hilbert_cell_index(cell(p.x, box_x_), cell(p.y, box_y_));
   }
-  BucketQueue queue_;        // the failing triangles (worst_first_: those failing on size only)
-  BucketQueue shape_queue_;  // worst_first_: those failing on shape, by circumradius / shortest edge
+  // The failing triangles (worst_first_: those failing on size only), along the curve in each
+  // bucket; with worst_first_ those failing on shape, by circumradius / shortest edge, first in
+  // first out in each bucket (which gives off-centers 5% fewer triangles than the curve's order).
+  BucketQueue queue_{true};
+  BucketQueue shape_queue_{false};
   std::vector<Corner> corners_;
   std::vector<std::uint8_t> apex_;  // per vertex: a protected corner
   std::map<std::array<VertexId, 3>, Reason> given_up_;  // sorted vertex triples
