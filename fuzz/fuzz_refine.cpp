@@ -345,7 +345,9 @@ void check_refined(const Case& k, const gq::Triangulation& tr, const gq::RefineR
   const std::size_t added = rep.inserted + rep.split_vertices;
   if (added > q.max_steiner)
     fail(k, "refine exceeded max_steiner", std::to_string(rep.inserted) + " inserted + " + std::to_string(rep.split_vertices) + " split");
-  if (tr.vertex_count() != vertices_before + added || tr.live_vertex_count() + rep.deleted + rep.rounding.merged != live_before + added) {
+  if (tr.vertex_count() != vertices_before + added + rep.restored ||
+      tr.live_vertex_count() + rep.deleted + rep.coarsened + rep.rounding.merged != live_before + added ||
+      (!q.coarsen && rep.coarsened + rep.restored != 0)) {
     std::size_t by_kind[5] = {};  // input, crossing, split, free, removed: of the vertices added
     for (gq::VertexId u = static_cast<gq::VertexId>(vertices_before); u < tr.vertex_count(); ++u)
       ++by_kind[static_cast<int>(tr.kind(u))];
@@ -353,7 +355,8 @@ void check_refined(const Case& k, const gq::Triangulation& tr, const gq::RefineR
          "vertices " + std::to_string(vertices_before) + " -> " + std::to_string(tr.vertex_count()) + ", live " +
              std::to_string(live_before) + " -> " + std::to_string(tr.live_vertex_count()) + "; report: inserted " +
              std::to_string(rep.inserted) + ", split " + std::to_string(rep.split_vertices) + ", deleted " +
-             std::to_string(rep.deleted) + ", merged by rounding " + std::to_string(rep.rounding.merged) + "; the new vertices: " + std::to_string(by_kind[0]) + " input, " +
+             std::to_string(rep.deleted) + ", coarsened " + std::to_string(rep.coarsened) + ", restored " +
+             std::to_string(rep.restored) + ", merged by rounding " + std::to_string(rep.rounding.merged) + "; the new vertices: " + std::to_string(by_kind[0]) + " input, " +
              std::to_string(by_kind[1]) + " crossing, " + std::to_string(by_kind[2]) + " split, " +
              std::to_string(by_kind[3]) + " free, " + std::to_string(by_kind[4]) + " removed");
   }

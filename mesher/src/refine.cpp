@@ -825,6 +825,7 @@ std::size_t Refiner::coarsen() {
       }
     log_.clear();
     tr_.insert(p, near, VertexKind::free);
+    ++rep_.restored;
     tag_changed(cls);
     grade_changed();
   }

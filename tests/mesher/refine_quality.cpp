@@ -324,6 +324,8 @@ BOOST_AUTO_TEST_CASE(orders_off_centers_and_coarsening) {
           std::size_t free = 0;
           for (VertexId v = 0; v < r.tr.vertex_count(); ++v) free += r.tr.is_live(v) && r.tr.kind(v) == VertexKind::free;
           BOOST_TEST(free + r.report.deleted + r.report.coarsened == r.report.inserted, what);
+          BOOST_TEST(r.tr.vertex_count() == p.points.size() + r.report.inserted + r.report.split_vertices + r.report.restored,
+                     what);
           if (!coarsen) {
             BOOST_TEST(r.report.coarsened == 0u, what);
             without = r.report.domain.kept;

@@ -152,6 +152,8 @@ struct RefineReport {
   std::size_t split_vertices = 0;  ///< vertices added on segments
   std::size_t deleted = 0;    ///< free vertices deleted near new split vertices
   std::size_t coarsened = 0;  ///< free vertices removed by QualityOptions::coarsen
+  /// Removals coarsening undid: the vertex went back in under a new id (the old id is not live).
+  std::size_t restored = 0;
   std::size_t hull_segments = 0;  ///< convex hull edges made constrained (a domain with convex_hull)
   /// The final round_to_doubles() of crossing vertices that refinement made (a rerouted split
   /// segment crossing another within an ulp or so); its merged vertices are no longer live.
