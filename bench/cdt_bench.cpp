@@ -64,49 +64,17 @@
 #include <time.h>
 #endif
 
+#include "bench_util.hpp"
 #include "cdt_cgal.hpp"
 
 namespace gqbench::cdt {
 
 bool g_wall_clock = false;
 
-double now_wall_ns() {
-  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// The thread's CPU time (user + system) where POSIX offers it, so that time slices lost to other
-// processes on a shared machine are not counted; wall time otherwise.
-double now_cpu_ns() {
-#if defined(CLOCK_THREAD_CPUTIME_ID)
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
-#else
-  return now_wall_ns();
-#endif
-}
-
 namespace {
 
 // --- Input ---------------------------------------------------------------------------------------
 
-// splitmix64: small, fast and the same on every platform (the std distributions are not).
-struct Rng {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1p-53; }  // [0, 1)
-  double symmetric() { return 2.0 * uniform() - 1.0; }                     // [-1, 1)
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-  double normal() {  // Box-Muller
-    const double u = 1.0 - uniform(), v = uniform();
-    return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * std::numbers::pi * v);
-  }
-};
 
 struct Input {
   std::vector<XY> points;
@@ -530,30 +498,6 @@ Result run_case(const CaseDef& d, std::uint64_t seed, const Options& o) {
 
 // --- Output -------------------------------------------------------------------------------------
 
-std::string machine() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) {
-      const auto p = line.find(':');
-      if (p != std::string::npos) return line.substr(p + 2);
-    }
-  return "unknown";
-}
-
-std::string ms_str(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, v < 10.0 ? "%.2f" : v < 100.0 ? "%.1f" : "%.0f", v);
-  return buf;
-}
-
-std::string ratio_str(double a, double b) {
-  if (a <= 0.0 || b <= 0.0) return "n/a";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", a / b);
-  return buf;
-}
-
 std::string validate_str(const GqRun& g) {
   if (!g.error.empty()) return "threw";
   if (!g.validated) return "not run";
@@ -653,13 +597,6 @@ void print_all_runs(const std::vector<Result>& rs) {
   }
 }
 
-struct Verdicts {
-  int pass = 0, fail = 0;
-  void check(bool ok, const std::string& what) {
-    std::printf("- %s %s\n", ok ? "PASS" : "FAIL", what.c_str());
-    (ok ? pass : fail)++;
-  }
-};
 
 void print_verdicts(const std::vector<Result>& rs) {
   std::printf("\n### Targets\n\n");
@@ -794,14 +731,8 @@ int run(const Options& o) {
     gq_fail.insert(gq_fail.end(), r.gq_failures.begin(), r.gq_failures.end());
     cgal_fail.insert(cgal_fail.end(), r.cgal_failures.begin(), r.cgal_failures.end());
   }
-  if (!gq_fail.empty()) {
-    std::printf("\n### gqmesh failures\n\n");
-    for (const std::string& s : gq_fail) std::printf("- %s\n", s.c_str());
-  }
-  if (!cgal_fail.empty()) {
-    std::printf("\n### CGAL failures\n\n");
-    for (const std::string& s : cgal_fail) std::printf("- %s\n", s.c_str());
-  }
+  print_failures("gqmesh failures", gq_fail);
+  print_failures("CGAL failures", cgal_fail);
   return gq_ok ? 0 : 1;
 }
 

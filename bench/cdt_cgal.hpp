@@ -3,6 +3,8 @@
 // them -frounding-math, in a library of its own). Only plain types cross it.
 #pragma once
 
+#include "bench_util.hpp"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -23,10 +25,6 @@ using Tri = std::array<std::uint32_t, 3>;
 
 inline constexpr std::uint32_t not_input = 0xffffffffu;
 
-/// The clock of the bench (thread CPU time, or steady_clock with --wall), defined in cdt_bench.cpp
-/// so that both translation units time the same way. Both in nanoseconds.
-double now_cpu_ns();
-double now_wall_ns();
 
 /// One timed run of a CGAL triangulation: construction and insertion are timed, the queries after
 /// it and the destruction are not.

@@ -74,36 +74,12 @@
 #include <unistd.h>
 #endif
 
+#include "bench_util.hpp"
 #include "refine_cgal.hpp"
 
 namespace gqbench::refine {
 
 bool g_wall_clock = false;
-
-double now_wall_ns() {
-  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// The thread's CPU time (user + system) where POSIX offers it, so that time slices lost to other
-// processes on a shared machine are not counted; wall time otherwise.
-double now_cpu_ns() {
-#if defined(CLOCK_THREAD_CPUTIME_ID)
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
-#else
-  return now_wall_ns();
-#endif
-}
-
-std::size_t resident_bytes() {
-#if defined(__linux__)
-  std::ifstream f("/proc/self/statm");
-  std::size_t size = 0, resident = 0;
-  if (f >> size >> resident) return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-#endif
-  return 0;
-}
 
 double smallest_angle_degrees(const XY& a, const XY& b, const XY& c) {
   const XY p[3] = {a, b, c};
@@ -122,19 +98,6 @@ namespace {
 
 // --- Inputs --------------------------------------------------------------------------------------
 
-// splitmix64: small, fast and the same on every platform (the std distributions are not).
-struct Rng {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1p-53; }  // [0, 1)
-  double between(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-};
 
 struct Input {
   const char* name = "";
@@ -612,29 +575,7 @@ void run_group(Group& g, std::vector<Row>& rows, const std::vector<std::size_t>&
 
 // --- Output --------------------------------------------------------------------------------------
 
-std::string machine() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) {
-      const auto p = line.find(':');
-      if (p != std::string::npos) return line.substr(p + 2);
-    }
-  return "unknown";
-}
-
-std::string ms_str(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, v < 10.0 ? "%.2f" : v < 100.0 ? "%.1f" : "%.0f", v);
-  return buf;
-}
-
-std::string ratio_str(double a, double b) {
-  if (a <= 0.0 || b <= 0.0) return "n/a";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", a / b);
-  return buf;
-}
+std::string ratio3(double a, double b) { return ratio_str(a, b, 3); }
 
 std::string mib_str(std::size_t bytes) { return fmt("%.1f", static_cast<double>(bytes) / (1024.0 * 1024.0)); }
 
@@ -675,13 +616,13 @@ void print_main_table(const std::vector<Row>& rows, const std::vector<Group>& gr
     const double grt = min_of(prim(r, true)), crt = min_of(prim(g, true));
     const std::string gtri = gk ? std::to_string(r.first.triangles) : "n/a";
     const std::string ctri = ck ? std::to_string(g.first.faces_in_domain) : "n/a";
-    const std::string tri_ratio = gk && ck ? ratio_str(static_cast<double>(r.first.triangles),
+    const std::string tri_ratio = gk && ck ? ratio3(static_cast<double>(r.first.triangles),
                                                        static_cast<double>(g.first.faces_in_domain))
                                            : "n/a";
     std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
                 g.in->name, angles()[g.angle].label, name_of(r.size), variant_name(r.variant),
-                gq_ms(r, false).c_str(), cgal_ms(g, false).c_str(), gk && ck ? ratio_str(gt, ct).c_str() : "n/a",
-                gq_ms(r, true).c_str(), cgal_ms(g, true).c_str(), gk && ck ? ratio_str(grt, crt).c_str() : "n/a",
+                gq_ms(r, false).c_str(), cgal_ms(g, false).c_str(), gk && ck ? ratio3(gt, ct).c_str() : "n/a",
+                gq_ms(r, true).c_str(), cgal_ms(g, true).c_str(), gk && ck ? ratio3(grt, crt).c_str() : "n/a",
                 gtri.c_str(), ctri.c_str(), tri_ratio.c_str(), gk ? fmt("%.2f", r.first.smallest).c_str() : "n/a",
                 gk ? fmt("%.2f", r.first.smallest_all).c_str() : "n/a",
                 ck ? fmt("%.2f", g.first.smallest_angle).c_str() : "n/a",
@@ -709,14 +650,6 @@ void print_detail_table(const std::vector<Row>& rows, const std::vector<Group>& 
   }
 }
 
-struct Verdicts {
-  int pass = 0, fail = 0;
-  void check(bool ok, const std::string& what) {
-    std::printf("- %s %s\n", ok ? "PASS" : "FAIL", what.c_str());
-    (ok ? pass : fail)++;
-  }
-  static void info(const std::string& what) { std::printf("- info %s\n", what.c_str()); }
-};
 
 const Row* find_row(const std::vector<Row>& rows, const std::vector<Group>& groups, const char* input,
                     const char* angle, Size size, int variant) {
@@ -944,14 +877,8 @@ int run(const Options& o) {
     gq_fail.insert(gq_fail.end(), r.failures.begin(), r.failures.end());
   }
   for (const Group& g : groups) cgal_fail.insert(cgal_fail.end(), g.failures.begin(), g.failures.end());
-  if (!gq_fail.empty()) {
-    std::printf("\n### gqmesh failures\n\n");
-    for (const std::string& s : gq_fail) std::printf("- %s\n", s.c_str());
-  }
-  if (!cgal_fail.empty()) {
-    std::printf("\n### CGAL failures\n\n");
-    for (const std::string& s : cgal_fail) std::printf("- %s\n", s.c_str());
-  }
+  print_failures("gqmesh failures", gq_fail);
+  print_failures("CGAL failures", cgal_fail);
   return ok ? 0 : 1;
 }
 

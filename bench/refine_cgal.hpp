@@ -5,6 +5,8 @@
 // measures gqmesh alone.
 #pragma once
 
+#include "bench_util.hpp"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -21,12 +23,6 @@ struct XY {
 /// A segment as two indices into the point array.
 using Seg = std::array<std::uint32_t, 2>;
 
-/// The clock of the bench (thread CPU time, or steady_clock with --wall) and the resident set size,
-/// defined in refine_bench.cpp so that both translation units measure the same way.
-double now_cpu_ns();
-double now_wall_ns();
-/// Resident set size now, in bytes (/proc/self/statm; 0 where unavailable).
-std::size_t resident_bytes();
 
 /// The smallest angle of triangle a b c in degrees (doubles, atan2 of the cross and dot products).
 double smallest_angle_degrees(const XY& a, const XY& b, const XY& c);

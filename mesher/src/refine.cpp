@@ -475,7 +475,8 @@ std::optional<std::size_t> Refiner::exempt_corner(TriangleId t) const {
 }
 
 void Refiner::grade(TriangleId t) {
-  if (cls_of(t) == no_index) return;
+  // (A slot freed since it was tagged keeps its tag: the second phase grades every slot.)
+  if (cls_of(t) == no_index || !tr_.is_real(t)) return;
   const auto v = vertices(t);
   const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &c = tr_.point(v[2]);
   const bool shape = fails_shape(a, b, c) && !exempt_corner(t);
