@@ -30,6 +30,7 @@
 #include <gq/mesher/validate.hpp>
 
 #include "decode.hpp"
+#include "plane_points.hpp"
 
 namespace {
 
@@ -45,19 +46,10 @@ using gq::Point2;
   std::abort();
 }
 
-double nudge(double x, int k) {
-  for (int i = 0; i < std::abs(k); ++i) x = std::nextafter(x, k > 0 ? INFINITY : -INFINITY);
-  return x;
-}
-
 // Orientation of two mesh vertices (exact points: crossings may be rational) and a double point.
 gq::Sign orient_at(const gq::Triangulation& t, gq::VertexId a, gq::VertexId b, const Point2& p) {
   const gq::ExactPoint2 ea = t.exact_point(a), eb = t.exact_point(b);
   return gq::orientation(gq::PointRef2(ea), gq::PointRef2(eb), gq::PointRef2(p));
-}
-
-double grid_value(gq::fuzz::ByteReader& in, double scale, double offset) {
-  return (static_cast<double>(in.s8() % 16) + offset) * scale;
 }
 
 }  // namespace
@@ -74,34 +66,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double offset = (in.u8() & 1) != 0 ? std::ldexp(1.0, in.u8() % 53) : 0.0;
   switch (mode) {
     case 0:
-    case 3:
-      for (auto& p : pts) p = {grid_value(in, scale, offset), grid_value(in, scale, offset)};
-      if (mode == 3)
-        for (std::size_t i = 1; i < n; ++i)
-          if (in.u8() % 3 == 0) pts[i] = pts[in.u8() % i];
-      break;
-    case 1: {
-      // A few lines through two grid points; points on them computed in double, nudged.
-      Point2 a{grid_value(in, 1.0, 0.0), grid_value(in, 1.0, 0.0)}, b{grid_value(in, 1.0, 0.0) + 0.5, grid_value(in, 1.0, 0.0)};
-      for (auto& p : pts) {
-        if (in.u8() % 8 == 0) {
-          a = {grid_value(in, 1.0, 0.0), grid_value(in, 1.0, 0.0)};
-          b = {grid_value(in, 1.0, 0.0) + 0.25, grid_value(in, 1.0, 0.0) - 0.25};
-        }
-        const double t = static_cast<double>(in.u8()) / 37.0 - 3.0;
-        p = {nudge((a.x + t * (b.x - a.x)) * scale, in.s8() % 4), nudge((a.y + t * (b.y - a.y)) * scale, in.s8() % 4)};
-      }
-      break;
-    }
+    case 1:
     case 2:
-      for (auto& p : pts) p = {static_cast<double>(in.u16()) / 65536.0 * scale, static_cast<double>(in.u16()) / 65536.0 * scale};
-      break;
-    case 4: {
-      const int big = static_cast<int>(in.u16() % 2071) - 1070;
-      for (auto& p : pts)
-        p = {std::ldexp(static_cast<double>(in.s8()), big), std::ldexp(static_cast<double>(in.s8()), big)};
-      break;
-    }
+    case 3:
+    case 4: gq::fuzz::plane_points(in, pts, mode, scale, offset, 0.0); break;
     case 5: {
       const Point2 c{0.3, 0.7};
       for (std::size_t i = 0; i < n; ++i) {

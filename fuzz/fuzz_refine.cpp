@@ -67,6 +67,7 @@
 #include <kernel_oracle.hpp>
 
 #include "decode.hpp"
+#include "plane_points.hpp"
 
 namespace {
 
@@ -120,14 +121,8 @@ void print_case(const Case& k) {
   std::abort();
 }
 
-double nudge(double x, int k) {
-  for (int i = 0; i < std::abs(k); ++i) x = std::nextafter(x, k > 0 ? INFINITY : -INFINITY);
-  return x;
-}
-
-double grid_value(gq::fuzz::ByteReader& in, double scale, double offset) {
-  return (static_cast<double>(in.s8() % 16) + offset) * scale;
-}
+using gq::fuzz::grid_value;
+using gq::fuzz::detail::nudge_ulps;
 
 std::uint32_t index_of(std::size_t i) { return static_cast<std::uint32_t>(i); }
 
@@ -159,39 +154,8 @@ Point2 midpoint(const Point2& a, const Point2& b) { return {a.x / 2 + b.x / 2, a
 
 // The generators of fuzz_cdt (modes 0-4): n points, m random segments.
 void decode_random(gq::fuzz::ByteReader& in, Case& k, int mode, std::size_t n, std::size_t m, double scale, double offset) {
-  std::vector<Point2>& pts = k.pts;
-  pts.resize(n);
-  switch (mode) {
-    case 0:
-    case 3:
-      for (auto& p : pts) p = {grid_value(in, scale, offset), grid_value(in, scale, offset)};
-      if (mode == 3)
-        for (std::size_t i = 1; i < n; ++i)
-          if (in.u8() % 3 == 0) pts[i] = pts[in.u8() % i];
-      break;
-    case 1: {
-      Point2 a{grid_value(in, 1.0, 0.0), grid_value(in, 1.0, 0.0)}, b{grid_value(in, 1.0, 0.0) + 0.5, grid_value(in, 1.0, 0.0)};
-      for (auto& p : pts) {
-        if (in.u8() % 8 == 0) {
-          a = {grid_value(in, 1.0, 0.0), grid_value(in, 1.0, 0.0)};
-          b = {grid_value(in, 1.0, 0.0) + 0.25, grid_value(in, 1.0, 0.0) - 0.25};
-        }
-        const double t = static_cast<double>(in.u8()) / 37.0 - 3.0;
-        p = {nudge((a.x + t * (b.x - a.x)) * scale + offset, in.s8() % 4),
-             nudge((a.y + t * (b.y - a.y)) * scale + offset, in.s8() % 4)};
-      }
-      break;
-    }
-    case 2:
-      for (auto& p : pts)
-        p = {static_cast<double>(in.u16()) / 65536.0 * scale + offset, static_cast<double>(in.u16()) / 65536.0 * scale + offset};
-      break;
-    default: {
-      const int big = static_cast<int>(in.u16() % 2071) - 1070;
-      for (auto& p : pts) p = {std::ldexp(static_cast<double>(in.s8()), big), std::ldexp(static_cast<double>(in.s8()), big)};
-      break;
-    }
-  }
+  k.pts.resize(n);
+  gq::fuzz::plane_points(in, k.pts, mode, scale, offset, offset);
   for (std::size_t i = 0; i < m; ++i) k.segs.push_back({index_of(in.u8() % n), index_of(in.u8() % n)});
 }
 
@@ -270,7 +234,7 @@ void decode_touching(gq::fuzz::ByteReader& in, Case& k, std::size_t count, doubl
     switch (kind % 3) {
       case 0: {  // a vertex on (the double nearest to) a point of the segment, nudged
         const double t = static_cast<double>(in.u8()) / 256.0;
-        const Point2 v{nudge(p.x + t * (q.x - p.x), in.s8() % 5), nudge(p.y + t * (q.y - p.y), in.s8() % 5)};
+        const Point2 v{nudge_ulps(p.x + t * (q.x - p.x), in.s8() % 5), nudge_ulps(p.y + t * (q.y - p.y), in.s8() % 5)};
         k.pts.push_back(v);
         if ((kind & 0x10) != 0) {
           k.pts.push_back({grid_value(in, scale, offset), grid_value(in, scale, offset)});
@@ -279,15 +243,15 @@ void decode_touching(gq::fuzz::ByteReader& in, Case& k, std::size_t count, doubl
         break;
       }
       case 1: {  // a parallel segment a few ulps away
-        const Point2 p2{nudge(p.x, in.s8() % 5), nudge(p.y, in.s8() % 5)};
-        const Point2 q2{nudge(q.x, in.s8() % 5), nudge(q.y, in.s8() % 5)};
+        const Point2 p2{nudge_ulps(p.x, in.s8() % 5), nudge_ulps(p.y, in.s8() % 5)};
+        const Point2 q2{nudge_ulps(q.x, in.s8() % 5), nudge_ulps(q.y, in.s8() % 5)};
         k.pts.push_back(p2);
         k.pts.push_back(q2);
         k.segs.push_back({ip + 2, ip + 3});
         break;
       }
       default: {  // a segment from a vertex a few ulps from p
-        k.pts.push_back({nudge(p.x, in.s8() % 5), nudge(p.y, in.s8() % 5)});
+        k.pts.push_back({nudge_ulps(p.x, in.s8() % 5), nudge_ulps(p.y, in.s8() % 5)});
         k.pts.push_back({grid_value(in, scale, offset), grid_value(in, scale, offset)});
         k.segs.push_back({ip + 2, ip + 3});
         break;

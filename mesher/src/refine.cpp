@@ -816,15 +816,15 @@ std::size_t Refiner::coarsen() {
       log_.clear();
       continue;
     }
-    // Put back: the same Delaunay triangulation again (up to the diagonals of cocircular points,
-    // whose triangles are graded again).
+    // Put back: the same Delaunay triangulation again, up to the diagonals of cocircular points.
+    // So the slots the removal wrote stay in the log with those the insertion writes, and all of
+    // them are graded again (some of the removal's triangles may survive).
     TriangleId near = no_index;
     for (const TriangleId u : log_)
       if (tr_.is_real(u)) {
         near = u;
         break;
       }
-    log_.clear();
     tr_.insert(p, near, VertexKind::free);
     ++rep_.restored;
     tag_changed(cls);
