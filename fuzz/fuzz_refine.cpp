@@ -16,7 +16,7 @@
 //   5. unrefined triangles only where the budget ran out (within 2: a split in thirds adds two) or for
 //      edge_floor / not_representable / no_segment_split (the last only with split_segments = false),
 //      or angle_unreachable above 30 degrees for a triangle whose smallest angle is at least 30 (exact);
-//   6. inserted + split_vertices <= max_steiner.
+//   6. inserted + split_vertices - reroute_crossings <= max_steiner.
 // Any exception from build() other than gq::InputError, and any exception at all from rounding,
 // classification or refine(), is a finding.
 //
@@ -307,8 +307,9 @@ void check_refined(const Case& k, const gq::Triangulation& tr, const gq::RefineR
   }
   // 6. The budget, and the vertex counts.
   const std::size_t added = rep.inserted + rep.split_vertices;
-  if (added > q.max_steiner)
-    fail(k, "refine exceeded max_steiner", std::to_string(rep.inserted) + " inserted + " + std::to_string(rep.split_vertices) + " split");
+  if (rep.reroute_crossings > rep.split_vertices || added - rep.reroute_crossings > q.max_steiner)
+    fail(k, "refine exceeded max_steiner", std::to_string(rep.inserted) + " inserted + " + std::to_string(rep.split_vertices) +
+                                               " split, " + std::to_string(rep.reroute_crossings) + " of them crossings");
   if (tr.vertex_count() != vertices_before + added + rep.restored ||
       tr.live_vertex_count() + rep.deleted + rep.coarsened + rep.rounding.merged != live_before + added ||
       (!q.coarsen && rep.coarsened + rep.restored != 0)) {
@@ -390,7 +391,7 @@ void check_refined(const Case& k, const gq::Triangulation& tr, const gq::RefineR
   }
 
   // 5. Why triangles were left unrefined.
-  const bool budget_hit = added + 2 >= q.max_steiner;
+  const bool budget_hit = added - rep.reroute_crossings + 2 >= q.max_steiner;
   for (const gq::UnrefinedTriangle& u : rep.unrefined) {
     if (!d.is_inside(u.triangle)) fail(k, "an unrefined triangle is not kept", std::to_string(u.triangle));
     unrefined.insert(u.triangle);

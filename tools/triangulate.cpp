@@ -277,7 +277,9 @@ std::string unrefined_summary(const RefineReport& r) {
 void print_refinement(std::ostream& os, const RefineReport& r, const io::MeshData& mesh) {
   os << "\n  Refinement (Chew's Algorithm A):\n"
      << "    Circumcenters inserted: " << r.inserted << "\n"
-     << "    Vertices added on segments: " << r.split_vertices << "\n"
+     << "    Vertices added on segments: " << r.split_vertices;
+  if (r.reroute_crossings > 0) os << " (" << r.reroute_crossings << " of them crossings of rerouted segments)";
+  os << "\n"
      << "    Circumcenters deleted near new segment vertices: " << r.deleted << "\n";
   if (r.coarsened > 0) os << "    Free vertices removed by coarsening: " << r.coarsened << "\n";
   if (r.hull_segments > 0) os << "    Convex hull edges made segments: " << r.hull_segments << "\n";
@@ -526,7 +528,11 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   // Quality: Chew's Algorithm A on the kept triangles.
   RefineReport refined;
   double t_refine = 0.0;
+  // The CDT before refinement, where the attributes of the vertices refinement puts inside the
+  // domain are interpolated (only kept when there are attributes).
+  std::optional<Triangulation> unrefined;
   if (refining) {
+    if (input.attributes_per_point > 0) unrefined.emplace(tr);
     const auto t_refine0 = std::chrono::steady_clock::now();
     say("Refining the mesh (Chew's Algorithm A" +
         (sw.quality ? ", smallest angle " + format_number(sw.min_angle) + " degrees" : std::string()) + ").");
@@ -580,7 +586,9 @@ int run_triangulate(const std::vector<std::string_view>& args) {
   } else if (!constructed.empty()) {
     throw Error("internal: a point set's triangulation has constructed vertices");
   }
-  // Constructed vertices: attributes interpolated along their first segment.
+  // Constructed vertices: attributes interpolated linearly, along their first segment for those
+  // on segments, else over the triangle of the CDT before refinement that holds them (Triangle
+  // interpolates too, from the triangle each one went into).
   if (mesh.attributes_per_point > 0) {
     const std::size_t k = mesh.attributes_per_point;
     mesh.point_attributes.resize(mesh.points.size() * k, 0.0);
@@ -600,6 +608,33 @@ int run_triangulate(const std::vector<std::string_view>& args) {
       for (std::size_t j = 0; j < k; ++j)
         mesh.point_attributes[iv * k + j] =
             (1 - f) * mesh.point_attributes[ia * k + j] + f * mesh.point_attributes[ib * k + j];
+    }
+    if (unrefined) {
+      TriangleId near = no_index;
+      for (const VertexId v : constructed) {
+        if (on_segment[v] != no_index || tr.kind(v) != VertexKind::free) continue;
+        const Point2 p = tr.point(v);
+        const TriangleId t = unrefined->locate(p, near);
+        if (t == no_index) continue;
+        near = t;
+        const VertexId c[3] = {unrefined->vertex(3 * t), unrefined->vertex(3 * t + 1), unrefined->vertex(3 * t + 2)};
+        const Point2 a = unrefined->point(c[0]), b = unrefined->point(c[1]), d = unrefined->point(c[2]);
+        const double whole = cross(b - a, d - a);
+        double w[3] = {cross(b - p, d - p), cross(d - p, a - p), cross(a - p, b - p)};  // barycentric x whole
+        bool known = whole != 0 && std::isfinite(whole);
+        for (int i = 0; i < 3 && known; ++i) {
+          w[i] = std::max(0.0, w[i] / whole);  // (p is in the closed triangle: a negative weight is rounding)
+          known = c[i] < out_index.size() && out_index[c[i]] != no_index;
+        }
+        if (!known) continue;
+        const double sum = w[0] + w[1] + w[2];
+        const std::size_t iv = out_index[v];
+        for (std::size_t j = 0; j < k; ++j) {
+          double value = 0;
+          for (int i = 0; i < 3; ++i) value += w[i] / sum * mesh.point_attributes[out_index[c[i]] * k + j];
+          mesh.point_attributes[iv * k + j] = value;
+        }
+      }
     }
   }
 

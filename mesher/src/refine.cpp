@@ -710,11 +710,12 @@ bool Refiner::split_edge(CornerId k, const Entry& e) {
     }
   }
   // A split point off the edge's line reroutes the edge's segments through it; when another segment
-  // passes within an ulp or so, the new pieces cross it and make crossing vertices too. They count
-  // against the budget like any other vertex (and are rounded at the end).
+  // passes within an ulp or so, the new pieces cross it and make crossing vertices too (rounded at
+  // the end). No budget can foresee them: they are counted apart, not against max_steiner.
   const std::size_t new_vertices = tr_.vertex_count() - vertices_before;
-  added_ += new_vertices;
+  added_ += made.size();
   rep_.split_vertices += new_vertices;
+  rep_.reroute_crossings += new_vertices - made.size();
   // Tag. Turning counterclockwise around a new vertex s from its edge toward q, the triangles are on
   // the left of p -> q until the edge toward p, then on the right. A split point off the edge's
   // line (a rounded one) also re-triangulates next to the old edge, away from s: those triangles

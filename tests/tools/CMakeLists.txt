@@ -190,6 +190,9 @@ gq_mesh_test(mesh_quality_budget_warns EXIT 0 INPUTS square_with_hole.poly ARGS 
 gq_mesh_test(mesh_quality_with_a_size_expression EXIT 0 INPUTS square_with_hole.poly
              ARGS -pq -Q --check -u "0.05 + 0.1 * hypot(x - 2, y - 2)" square_with_hole.poly
              EXPECT square_with_hole.1.ele VERIFY square_with_hole.1 VERIFY_OPTIONS --min-angle 30)
+gq_mesh_test(mesh_quality_interpolates_vertex_attributes EXIT 0 INPUTS linear_attributes.poly
+             ARGS -pq -a0.05 -Q --check linear_attributes.poly EXPECT linear_attributes.1.node
+             VERIFY linear_attributes.1 VERIFY_OPTIONS --min-angle 30 --linear-attributes)
 gq_mesh_test(mesh_quality_rejects_a_bad_size_expression EXIT 1 INPUTS square_with_hole.poly
              ARGS -pq -u "0.05 + (x" square_with_hole.poly STDERR "position" ABSENT square_with_hole.1.node)
 gq_mesh_test(mesh_quality_rejects_a_bad_angle EXIT 2 INPUTS square_with_hole.poly ARGS -pq40 square_with_hole.poly

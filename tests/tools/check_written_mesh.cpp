@@ -10,7 +10,9 @@
 // the boundary of the written triangles, else 0.
 // Options after the two names: --min-angle 30 (every written triangle's smallest angle is at least
 // 30 degrees, exactly: its shortest edge at least its circumradius) and --max-area A (every written
-// triangle's area at most A, exactly).
+// triangle's area at most A, exactly), --linear-attributes (the input's vertex attributes are
+// linear functions a + b x + c y, fitted from its first three non-collinear vertices: every
+// written vertex's attributes are those functions at its coordinates, to 1e-9 of their scale).
 #include <gq/io/triangle_format.hpp>
 
 #include <gmpxx.h>
@@ -48,13 +50,15 @@ double ulps_from_line(const gq::Point2& p, const gq::Point2& a, const gq::Point2
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool min_angle_30 = false;
+  bool min_angle_30 = false, linear_attributes = false;
   double max_area = 0;
   for (int i = 3; i < argc; ++i) {
     const std::string o = argv[i];
     if (o == "--min-angle" && i + 1 < argc && std::string(argv[i + 1]) == "30") {
       min_angle_30 = true;
       ++i;
+    } else if (o == "--linear-attributes") {
+      linear_attributes = true;
     } else if (o == "--max-area" && i + 1 < argc) {
       max_area = std::strtod(argv[++i], nullptr);
     } else {
@@ -62,7 +66,7 @@ int main(int argc, char** argv) {
     }
   }
   if (argc < 3) {
-    std::fprintf(stderr, "usage: check_written_mesh INPUT.poly|INPUT.node OUTPUT_BASE [--min-angle 30] [--max-area A]\n");
+    std::fprintf(stderr, "usage: check_written_mesh INPUT.poly|INPUT.node OUTPUT_BASE [--min-angle 30] [--max-area A] [--linear-attributes]\n");
     return 2;
   }
   const std::string base = argv[2];
@@ -75,6 +79,34 @@ int main(int argc, char** argv) {
     const gq::io::ElementList ele = gq::io::read_ele(base + ".ele", out.points.size(), out.first_index);
     const gq::io::PlanarInput segs = points_only ? gq::io::PlanarInput{} : gq::io::read_poly(base + ".poly");
     const auto& P = out.points;
+    if (linear_attributes) {
+      const std::size_t k = in.attributes_per_point;
+      if (k == 0 || out.attributes_per_point != k || in.points.size() < 3) {
+        problems.push_back("no attributes to check (input " + std::to_string(k) + ", written " +
+                           std::to_string(out.attributes_per_point) + " per vertex)");
+      } else {
+        // Fit a + b x + c y through vertices 0, 1 and the first one not on their line.
+        std::size_t third = 2;
+        while (third < in.points.size() && orient(in.points[0], in.points[1], in.points[third]) == 0) ++third;
+        const gq::Point2 &p0 = in.points[0], &p1 = in.points[1], &p2 = in.points[third];
+        const double det = (p1.x - p0.x) * (p2.y - p0.y) - (p2.x - p0.x) * (p1.y - p0.y);
+        for (std::size_t j = 0; j < k && third < in.points.size(); ++j) {
+          const double f0 = in.point_attributes[j], f1 = in.point_attributes[k + j], f2 = in.point_attributes[third * k + j];
+          const double b = ((f1 - f0) * (p2.y - p0.y) - (f2 - f0) * (p1.y - p0.y)) / det;
+          const double c = ((p1.x - p0.x) * (f2 - f0) - (p2.x - p0.x) * (f1 - f0)) / det;
+          const double a = f0 - b * p0.x - c * p0.y;
+          double scale = 1;
+          for (std::size_t i = 0; i < in.points.size(); ++i) scale = std::max(scale, std::fabs(in.point_attributes[i * k + j]));
+          std::size_t off = 0;
+          for (std::size_t i = 0; i < P.size(); ++i) {
+            const double want = a + b * P[i].x + c * P[i].y, got = out.point_attributes[i * k + j];
+            if (!(std::fabs(got - want) <= 1e-9 * scale) && off++ < 5)
+              problems.push_back("vertex " + std::to_string(i) + " attribute " + std::to_string(j) + " is " +
+                                 std::to_string(got) + ", the linear function gives " + std::to_string(want));
+          }
+        }
+      }
+    }
     for (std::size_t i = 0; i < in.points.size(); ++i)
       if (i >= P.size() || !(P[i] == in.points[i])) problems.push_back("input vertex " + std::to_string(i) + " not written at its coordinates");
     std::set<std::pair<std::uint32_t, std::uint32_t>> directed;

@@ -107,7 +107,8 @@ struct QualityOptions {
   /// false (Triangle's -Y): no vertex is added on a segment; a triangle whose circumcenter lies
   /// beyond a segment is then left unrefined (reported).
   bool split_segments = true;
-  /// The most vertices refine() may add (Triangle's -S; 0: none at all). The default is no limit.
+  /// The most vertices refine() may add (Triangle's -S; 0: none at all), not counting the rare
+  /// RefineReport::reroute_crossings. The default is no limit.
   std::size_t max_steiner = std::numeric_limits<std::size_t>::max();
   /// No edge shorter than this is created: an insertion or split that would is not made and the
   /// triangle is left unrefined (reported). 0: h / 4096, h the paper's bound from the input (which
@@ -150,6 +151,10 @@ struct UnrefinedTriangle {
 struct RefineReport {
   std::size_t inserted = 0;   ///< circumcenters (or off-centers) inserted
   std::size_t split_vertices = 0;  ///< vertices added on segments
+  /// Of split_vertices: crossing vertices made when a split point off its edge's line (rounded)
+  /// rerouted the segment across another one passing within an ulp or so. They are not counted
+  /// against max_steiner (no budget can foresee them); the final rounding may merge them.
+  std::size_t reroute_crossings = 0;
   std::size_t deleted = 0;    ///< free vertices deleted near new split vertices
   std::size_t coarsened = 0;  ///< free vertices removed by QualityOptions::coarsen
   /// Removals coarsening undid: the vertex went back in under a new id (the old id is not live).
