@@ -74,9 +74,11 @@ class BucketQueue {
     Bucket& q = buckets_[top_];
     if (along_curve_ && q.head == q.sorted) {
       // What has come in since the last sort, along the curve: consecutive triangles lie close
-      // together, so their slots and points are mostly in cache.
-      std::sort(q.items.begin() + static_cast<std::ptrdiff_t>(q.head), q.items.end(),
-                [](const Entry& x, const Entry& y) { return x.where < y.where; });
+      // together, so their slots and points are mostly in cache. (A short tail, mostly the
+      // triangles the last few operations made, is close together already: 5% less time.)
+      if (q.items.size() - q.head >= 16)
+        std::sort(q.items.begin() + static_cast<std::ptrdiff_t>(q.head), q.items.end(),
+                  [](const Entry& x, const Entry& y) { return x.where < y.where; });
       q.sorted = q.items.size();
     }
     const Entry e = q.items[q.head++];

@@ -73,11 +73,13 @@ enum class RefineOrder {
 struct QualityOptions {
   /// The smallest angle a triangle may have, in degrees: 0 for none, else in [1, 34] (gq::Error
   /// otherwise). 30 is decided exactly. Chew's proof covers 30 degrees. Above 30 refinement runs in
-  /// two phases: first to 30 degrees (which terminates), then to the bound, where a triangle that
-  /// fails on shape only and whose circumradius is under 1/16 of the shortest edge the first phase
-  /// left at its vertices (inherited by the vertices added since) is not refined further but
+  /// two phases: first to 30 degrees (which terminates), then to the bound. In the second, a
+  /// triangle that fails on shape only, has its smallest angle at least 30 degrees and a
+  /// circumradius under 1/4 of the first phase's local edge length (the shortest edge at the
+  /// vertices of the first-phase triangle holding its centroid) is not refined further but
   /// reported (UnrefinedTriangle::Reason::angle_unreachable): the bound cannot be met there
-  /// without refining on and on (which happens at 34 degrees near some boundaries).
+  /// without refining on and on (which happens at 34 degrees near some boundaries). Nothing ends
+  /// below 30 degrees by this rule (only exempt or otherwise unrefined triangles can be).
   double min_angle = 30.0;
   /// > 0: triangles of larger area fail (Triangle's -a with a number).
   double max_area = 0.0;
