@@ -193,6 +193,11 @@ gq_mesh_test(mesh_quality_with_a_size_expression EXIT 0 INPUTS square_with_hole.
 gq_mesh_test(mesh_quality_interpolates_vertex_attributes EXIT 0 INPUTS linear_attributes.poly
              ARGS -pq -a0.05 -Q --check linear_attributes.poly EXPECT linear_attributes.1.node
              VERIFY linear_attributes.1 VERIFY_OPTIONS --min-angle 30 --linear-attributes)
+gq_mesh_test(mesh_quality_off_centers_and_coarsening EXIT 0 INPUTS square_with_hole.poly
+             ARGS -pq30V --offcenters --coarsen --check square_with_hole.poly EXPECT square_with_hole.1.ele
+             STDOUT "Angle histogram" VERIFY square_with_hole.1 VERIFY_OPTIONS --min-angle 30)
+gq_mesh_test(mesh_quality_34_degrees EXIT 0 INPUTS square_with_hole.poly ARGS -pq34 -Q --check square_with_hole.poly
+             EXPECT square_with_hole.1.ele VERIFY square_with_hole.1 VERIFY_OPTIONS --min-angle 30)
 gq_mesh_test(mesh_quality_rejects_a_bad_size_expression EXIT 1 INPUTS square_with_hole.poly
              ARGS -pq -u "0.05 + (x" square_with_hole.poly STDERR "position" ABSENT square_with_hole.1.node)
 gq_mesh_test(mesh_quality_rejects_a_bad_angle EXIT 2 INPUTS square_with_hole.poly ARGS -pq40 square_with_hole.poly
