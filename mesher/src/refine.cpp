@@ -202,7 +202,9 @@ class Refiner {
     if (!bound_) return;
     const double half = bound_->degrees() * (3.14159265358979323846 / 360.0);
     off_bound_.emplace(std::min(60.0, std::atan(std::tan(half) / 0.95) * (360.0 / 3.14159265358979323846)));
+    off_half_sine_ = std::sin(off_bound_->degrees() * (3.14159265358979323846 / 360.0));
   }
+  double off_half_sine_ = 1.0;  // sin(theta' / 2)
   void give_up(const Entry& e, Reason why);
   bool current(const Entry& e) const;
   std::array<VertexId, 3> vertices(TriangleId t) const {
@@ -529,12 +531,17 @@ void Refiner::refine_triangle(const Entry& e) {
   const Point2 plain = circumcenter_plain(a, b, c, rr);
   const double lengths[3] = {distance(b, c), distance(c, a), distance(a, b)};  // facing a, b, c
   const std::uint32_t far = lengths[0] >= lengths[1] && lengths[0] >= lengths[2] ? 0 : lengths[1] >= lengths[2] ? 1 : 2;
-  const bool use_plain = !(opt_.off_centers && bound_) && std::isfinite(rr) && rr < 1e6 * lengths[far];
+  // Off-centers differ from the circumcenter only where the smallest angle is under theta' / 2
+  // (sin(alpha) = shortest / 2r): elsewhere the circumcenter is what off_center() would return,
+  // and the doubles' one does as well (either choice near the limit is a valid point).
+  const double shortest = std::min({lengths[0], lengths[1], lengths[2]});
+  const bool off = opt_.off_centers && bound_ && !(shortest >= 2 * rr * off_half_sine_ * (1 + 0x1p-20));
+  const bool use_plain = !off && std::isfinite(rr) && rr < 1e6 * lengths[far];
   if (use_plain) {
     target = plain;
   } else {
     try {
-      target = opt_.off_centers && bound_ ? off_center(tri, *off_bound_).point : circumcenter(tri).point;
+      target = off ? off_center(tri, *off_bound_).point : circumcenter(tri).point;
     } catch (const Error&) {
       give_up(e, Reason::not_representable);
       return;
