@@ -1,5 +1,5 @@
 add_subdirectory(io)
-add_executable(gqmesh gqmesh.cpp predicate_cases.cpp size_function.cpp triangulate.cpp)
+add_executable(gqmesh gqmesh.cpp predicate_cases.cpp size_function.cpp surface_commands.cpp triangulate.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(gqmesh PRIVATE gq::gqmesh gq_io Threads::Threads)
 gq_target_options(gqmesh)

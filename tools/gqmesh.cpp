@@ -1,7 +1,8 @@
 // gqmesh: the command-line face of the library.
 //
 // Triangle's command line for triangulating points and planar straight-line graphs
-// (`gqmesh -p box.poly`, triangulate.cpp), and the exact predicates (`gqmesh predicates FILE`).
+// (`gqmesh -p box.poly`, triangulate.cpp), the exact predicates (`gqmesh predicates FILE`) and the
+// surface circumcenter (`gqmesh circumcenter SPEC ...`, surface_commands.cpp).
 // Errors from the library (gq::Error) become one message on stderr and a non-zero exit status.
 #include <gq/kernel/error.hpp>
 #include <gq/mesher/version.hpp>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "predicate_cases.hpp"
+#include "surface_commands.hpp"
 #include "triangulate.hpp"
 
 namespace {
@@ -28,7 +30,8 @@ void print_help(std::ostream& out) {
          "Usage:\n"
       << gq::tools::triangulate_help()
       << "  gqmesh predicates FILE   evaluate the predicate cases in FILE and print their exact signs\n"
-         "  gqmesh --version         print the version\n"
+      << gq::tools::surface_help()
+      << "  gqmesh --version         print the version\n"
          "  gqmesh --help            print this help\n"
          "\n"
          "predicates: FILE holds one case per line, 'NAME x1 y1 x2 y2 ...', NAME one of\n"
@@ -89,6 +92,7 @@ int main(int argc, char** argv) {
       }
       return run_predicates(std::string(args[1]));
     }
+    if (args[0] == "circumcenter") return gq::tools::run_circumcenter({args.begin() + 1, args.end()});
     if (gq::tools::is_triangulate_command(args)) return gq::tools::run_triangulate(args);
     std::cerr << "gqmesh: unknown command or option '" << args[0] << "' (see gqmesh --help)\n";
     return exit_usage;

@@ -46,3 +46,7 @@ add_executable(test_kernel_counters stage_counters.cpp)
 gq_add_kernel_tests(test_kernel_counters gq::kernel kernel stage_counters)
 add_executable(test_kernel_counters_compiled_in stage_counters.cpp)
 gq_add_kernel_tests(test_kernel_counters_compiled_in gq::kernel_counted kernel_counted stage_counters)
+
+add_executable(test_kernel_surfaces surfaces.cpp)
+gq_add_kernel_tests(test_kernel_surfaces gq::kernel kernel surface_circumcenter_contains_the_true_center
+                    surface_circumcenter_statuses)

@@ -35,6 +35,17 @@ gq_cli_test(cli_unknown_option_exits_2 EXIT 2 ARGS --frobnicate STDERR "frobnica
 # A bare name is a file to triangulate, as with Triangle (`triangle box` reads box.node).
 gq_cli_test(cli_bare_name_reads_its_node_file EXIT 1 ARGS ${CMAKE_CURRENT_BINARY_DIR}/frobnicate STDERR "frobnicate[.]node")
 gq_cli_test(cli_predicates_without_file_exits_2 EXIT 2 ARGS predicates STDERR "FILE")
+# The surface circumcenter: a small triangle on the unit sphere around (0.6, 0, 0.8).
+gq_cli_test(cli_circumcenter_on_a_sphere EXIT 0
+            ARGS circumcenter "sphere(1)" 0.6 0 0.8 0.6008 0.0001 0.7994 0.5995 0.0008 0.8003
+            STDOUT "^0[.]6[0-9]+ [0-9.e-]+ 0[.][0-9]+ [0-9.e-]+ certified\n$" QUIET)
+gq_cli_test(cli_circumcenter_reports_no_root EXIT 0 ARGS circumcenter "torus(2,0.5)" 9 9 9 9.1 9 9 9 9.1 9
+            STDOUT "nan nan nan inf no_root" QUIET)
+gq_cli_test(cli_circumcenter_rejects_a_bad_spec EXIT 1 ARGS circumcenter "cube(1)" 0 0 0 1 0 0 0 1 0 STDERR "unknown surface 'cube'")
+gq_cli_test(cli_circumcenter_rejects_a_bad_radius EXIT 1 ARGS circumcenter "sphere(-1)" 0 0 0 1 0 0 0 1 0 STDERR "radius")
+gq_cli_test(cli_circumcenter_rejects_a_bad_number EXIT 1 ARGS circumcenter "sphere(1)" 0 0 0 1 0 0 0 1 x STDERR "'x' is not a finite number")
+gq_cli_test(cli_circumcenter_needs_nine_numbers EXIT 2 ARGS circumcenter "sphere(1)" 0 0 0 STDERR "nine numbers")
+gq_cli_test(cli_circumcenter_rejects_a_degenerate_triangle EXIT 1 ARGS circumcenter "sphere(1)" 0 0 0 1 1 1 2 2 2 STDERR "degenerate")
 
 gq_cli_test(cli_predicates_on_hard_cases_exits_0 EXIT 0 ARGS predicates ${hard_cases}
             STDOUT "\n[0-9]+ cases; the plain double determinant gets [0-9]+ of them wrong\n$" QUIET)

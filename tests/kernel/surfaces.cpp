@@ -1,0 +1,355 @@
+// The certified surface circumcenter (gq::surface_circumcenter) against an independent oracle in
+// MPFR at 256 bits: the line of centers o + t n computed from the exact double inputs, its
+// intersection with the surface solved in closed form for the sphere and the ellipsoid (a
+// quadratic in t) and by Newton's method with a checked sign change for the torus. For every
+// certified answer the oracle's center must lie within the returned bound, every time; the
+// median bound relative to the circumradius is reported. Hard cases: a tangent line, two roots
+// close together, a triangle as large as the sphere, a triangle off the surface.
+#define BOOST_TEST_MODULE kernel_surfaces
+#include <boost/test/unit_test.hpp>
+
+#include <gq/kernel/error.hpp>
+#include <gq/kernel/surface.hpp>
+
+#include <boost/multiprecision/mpfr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "test_rng.hpp"
+
+namespace gq::test {
+namespace {
+
+using Big = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<80>>;  // >= 256 bits
+
+struct BigPoint {
+  Big x, y, z;
+};
+
+// o and n of the triangle in MPFR: o = a + (|c'|^2 (n x b') + |b'|^2 (c' x n)) / (2 |n|^2).
+struct BigLine {
+  BigPoint o, n;
+};
+
+BigPoint big(const Point3& p) { return {Big(p.x), Big(p.y), Big(p.z)}; }
+BigPoint sub(const BigPoint& a, const BigPoint& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+BigPoint crossb(const BigPoint& a, const BigPoint& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+Big dotb(const BigPoint& a, const BigPoint& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+BigLine big_line(const Triangle3& t) {
+  const BigPoint a = big(t.a), b = sub(big(t.b), a), c = sub(big(t.c), a);
+  const BigPoint n = crossb(b, c);
+  const Big n2 = dotb(n, n), b2 = dotb(b, b), c2 = dotb(c, c);
+  const BigPoint nb = crossb(n, b), cn = crossb(c, n);
+  const Big den = 2 * n2;
+  return {{a.x + (c2 * nb.x + b2 * cn.x) / den, a.y + (c2 * nb.y + b2 * cn.y) / den, a.z + (c2 * nb.z + b2 * cn.z) / den},
+          n};
+}
+
+// The roots t of A t^2 + B t + C (real ones).
+std::vector<Big> quadratic_roots(const Big& A, const Big& B, const Big& C) {
+  const Big disc = B * B - 4 * A * C;
+  if (disc < 0) return {};
+  const Big s = sqrt(disc);
+  return {(-B - s) / (2 * A), (-B + s) / (2 * A)};
+}
+
+// The roots of F(o + t n) for F = sum w_i (x_i - c_i)^2 - k (the sphere and the ellipsoid).
+std::vector<Big> quadric_roots(const BigLine& l, const Big w[3], const Big c[3], const Big& k) {
+  const Big o[3] = {l.o.x - c[0], l.o.y - c[1], l.o.z - c[2]}, n[3] = {l.n.x, l.n.y, l.n.z};
+  Big A = 0, B = 0, C = -k;
+  for (int i = 0; i < 3; ++i) {
+    A += w[i] * n[i] * n[i];
+    B += 2 * w[i] * o[i] * n[i];
+    C += w[i] * o[i] * o[i];
+  }
+  return quadratic_roots(A, B, C);
+}
+
+Big torus_g(const BigLine& l, const Big& t, double R, double r, Big* dg) {
+  const Big x = l.o.x + t * l.n.x, y = l.o.y + t * l.n.y, z = l.o.z + t * l.n.z;
+  const Big R2 = Big(R) * Big(R), r2 = Big(r) * Big(r);
+  const Big s = x * x + y * y + z * z + R2 - r2;
+  if (dg != nullptr) {
+    const Big gx = 4 * s * x - 8 * R2 * x, gy = 4 * s * y - 8 * R2 * y, gz = 4 * s * z;
+    *dg = gx * l.n.x + gy * l.n.y + gz * l.n.z;
+  }
+  return s * s - 4 * R2 * (x * x + y * y);
+}
+
+// The distance from the double point p to o + t n, in MPFR (as a double, rounded up a little).
+double distance_to(const Point3& p, const BigLine& l, const Big& t) {
+  const Big dx = Big(p.x) - (l.o.x + t * l.n.x), dy = Big(p.y) - (l.o.y + t * l.n.y), dz = Big(p.z) - (l.o.z + t * l.n.z);
+  return static_cast<double>(sqrt(dx * dx + dy * dy + dz * dz));
+}
+
+Point3 on_sphere(double theta, double phi, double r = 1) {
+  return {r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi), r * std::cos(theta)};
+}
+
+double smallest_angle_degrees(const Triangle3& t) {
+  const Vector3 e[3] = {t.b - t.a, t.c - t.b, t.a - t.c};
+  double best = 180;
+  for (int i = 0; i < 3; ++i) {
+    const Vector3 u = e[i], w = -1.0 * e[(i + 2) % 3];  // the two edges at vertex i
+    best = std::min(best, std::atan2(length(cross(u, w)), dot(u, w)) * 180 / std::numbers::pi);
+  }
+  return best;
+}
+
+// For the quadrics: no_root means no oracle root within range, several_roots two of them (a root
+// within 1e-9 of the range's end may go either way).
+bool status_agrees(const Triangle3& t, const SurfaceCenter& c, const std::vector<Big>& roots, const BigLine& l) {
+  const Big n = sqrt(dotb(l.n, l.n));
+  const Big R = sqrt(dotb(sub(l.o, big(t.a)), sub(l.o, big(t.a))));
+  int in = 0, edge = 0;
+  for (const Big& r : roots) {
+    const Big d = abs(r) * n;
+    if (d <= R * (1 - Big(1e-9))) ++in;
+    else if (d <= R * (1 + Big(1e-9))) ++edge;
+  }
+  if (c.status == CenterStatus::no_root) return in == 0;
+  if (c.status == CenterStatus::several_roots) return in + edge >= 2;
+  return true;  // uncertain: nothing claimed
+}
+
+struct Tally {
+  std::size_t certified = 0, other = 0, outside = 0, shapely_other = 0;
+  std::size_t by_status[4] = {};
+  std::vector<double> relative;  // bound / circumradius
+  double median() {
+    if (relative.empty()) return 0;
+    std::nth_element(relative.begin(), relative.begin() + static_cast<std::ptrdiff_t>(relative.size() / 2), relative.end());
+    return relative[relative.size() / 2];
+  }
+};
+
+// n random triangles of size `size` (parameter steps) on a parametric description of the surface,
+// each solved and checked against the oracle's root nearest the plane (closest = the oracle).
+void run_class(const char* name, const ImplicitSurface& s, std::size_t n, double size, std::uint64_t seed,
+               const std::function<Point3(double, double)>& param, const std::function<bool(const Triangle3&, const SurfaceCenter&, Big&, BigLine&)>& oracle,
+               bool all_certified,
+               const std::function<bool(const Triangle3&, const SurfaceCenter&)>& check_other = {}) {
+  Rng rng(seed);
+  Tally tally;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = rng.unit() * 6.283185307179586, v = 0.2 + rng.unit() * 2.7;
+    const double du = size * (0.5 + rng.unit()), dv = size * (0.5 + rng.unit()), turn = rng.unit() * 6.283185307179586;
+    const Triangle3 t{param(u, v), param(u + du, v), param(u + dv * std::cos(turn), v + dv * std::sin(turn))};
+    SurfaceCenter c;
+    try {
+      c = surface_circumcenter(s, t);
+    } catch (const Error&) {
+      ++tally.other;  // (a degenerate triangle after rounding)
+      continue;
+    }
+    ++tally.by_status[static_cast<int>(c.status)];
+    if (c.status != CenterStatus::certified) {
+      ++tally.other;
+      if (smallest_angle_degrees(t) >= 20) ++tally.shapely_other;
+      if (check_other && !check_other(t, c)) {
+        if (++tally.outside <= 5) BOOST_ERROR(name << ": the status " << to_string(c.status) << " is wrong");
+      }
+      continue;
+    }
+    ++tally.certified;
+    Big root;
+    BigLine line;
+    if (!oracle(t, c, root, line)) {
+      ++tally.outside;
+      BOOST_ERROR(name << ": the oracle found no root for a certified center");
+      continue;
+    }
+    const double d = distance_to(c.point, line, root);
+    if (!(d <= c.bound)) {
+      if (++tally.outside <= 5)
+        BOOST_ERROR(name << ": the true center lies " << d << " from the returned point, beyond the bound " << c.bound);
+    }
+    const double R = static_cast<double>(sqrt(dotb(sub(line.o, big(t.a)), sub(line.o, big(t.a)))));
+    tally.relative.push_back(c.bound / R);
+  }
+  BOOST_TEST_MESSAGE(name << " size " << size << ": " << tally.certified << " certified, " << tally.by_status[1]
+                          << " no root, " << tally.by_status[2] << " several roots, " << tally.by_status[3]
+                          << " uncertain; median bound / circumradius " << tally.median());
+  BOOST_TEST(tally.outside == 0u, name << " size " << size);
+  // Triangles with an angle under 20 degrees have circumcircles far larger than themselves, whose
+  // line of centers may rightly miss the surface or meet it twice within range.
+  if (all_certified)
+    BOOST_TEST(tally.shapely_other == 0u, name << " size " << size << ": " << tally.shapely_other
+                                               << " triangles of 20 degrees or more not certified");
+}
+
+constexpr double sizes[] = {1e-6, 1e-3, 0.05, 0.3};
+
+bool nearest(const std::vector<Big>& roots, Big& out) {
+  if (roots.empty()) return false;
+  out = abs(roots[0]) <= abs(roots[1]) ? roots[0] : roots[1];
+  return true;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(surface_circumcenter_contains_the_true_center)
+
+// The sphere and the ellipsoid: F = sum w_i (x_i - c_i)^2 - k, solved in closed form.
+struct Quadric {
+  Big w[3], c[3], k;
+  void run(const char* name, const ImplicitSurface& s, std::size_t n, std::uint64_t seed,
+           const std::function<Point3(double, double)>& param) const {
+    for (const double size : sizes)
+      run_class(name, s, n, size, seed, param,
+                [&](const Triangle3& t, const SurfaceCenter&, Big& root, BigLine& line) {
+                  line = big_line(t);
+                  return nearest(quadric_roots(line, w, c, k), root);
+                },
+                size <= 0.05,
+                [&](const Triangle3& t, const SurfaceCenter& got) {
+                  const BigLine line = big_line(t);
+                  return status_agrees(t, got, quadric_roots(line, w, c, k), line);
+                });
+  }
+};
+
+BOOST_AUTO_TEST_CASE(sphere) {
+  const Quadric q{{1, 1, 1}, {0, 0, 0}, 1};
+  q.run("sphere(1)", *sphere_surface(1.0), 100000, 11, [](double u, double v) { return on_sphere(v, u); });
+}
+
+BOOST_AUTO_TEST_CASE(sphere_off_the_origin) {
+  const Point3 center{3.5, -1.25, 1e3};
+  const Quadric q{{1, 1, 1}, {Big(center.x), Big(center.y), Big(center.z)}, 4};
+  q.run("sphere(2) at (3.5, -1.25, 1000)", *sphere_surface(2.0, center), 20000, 12, [&](double u, double v) {
+    const Point3 p = on_sphere(v, u, 2.0);
+    return Point3{p.x + center.x, p.y + center.y, p.z + center.z};
+  });
+}
+
+BOOST_AUTO_TEST_CASE(ellipsoid) {
+  const double a = 1.0, b = 0.7, cc = 0.5;
+  const Quadric q{{1 / (Big(a) * Big(a)), 1 / (Big(b) * Big(b)), 1 / (Big(cc) * Big(cc))}, {0, 0, 0}, 1};
+  q.run("ellipsoid(1,0.7,0.5)", *ellipsoid_surface(a, b, cc), 100000, 13, [&](double u, double v) {
+    return Point3{a * std::sin(v) * std::cos(u), b * std::sin(v) * std::sin(u), cc * std::cos(v)};
+  });
+}
+
+BOOST_AUTO_TEST_CASE(torus) {
+  const double R = 1.0, r = 0.3;
+  const auto s = torus_surface(R, r);
+  for (const double size : sizes)
+    run_class("torus(1,0.3)", *s, 100000, size, 14,
+              [&](double u, double v) {
+                return Point3{(R + r * std::cos(2 * v)) * std::cos(u), (R + r * std::cos(2 * v)) * std::sin(u),
+                              r * std::sin(2 * v)};
+              },
+              [&](const Triangle3& t, const SurfaceCenter& got, Big& root, BigLine& line) {
+                // Newton in MPFR from the solver's parameter, then a sign change around the root
+                // proves a root there.
+                line = big_line(t);
+                Big x = got.t;
+                for (int k = 0; k < 40; ++k) {
+                  Big d;
+                  const Big g = torus_g(line, x, R, r, &d);
+                  if (d == 0) return false;
+                  const Big step = g / d;
+                  x -= step;
+                  if (abs(step) <= abs(x) * Big(1e-70) + Big(1e-75)) break;
+                }
+                const Big eps = abs(x) * Big(1e-60) + Big(1e-70);
+                const Big lo = torus_g(line, x - eps, R, r, nullptr), hi = torus_g(line, x + eps, R, r, nullptr);
+                root = x;
+                return (lo <= 0 && hi >= 0) || (lo >= 0 && hi <= 0);
+              },
+              size <= 0.05);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(surface_circumcenter_statuses)
+
+// The line of centers of a circle of radius 0.1 in the plane z = 0 around (x0, 0, 0) is the
+// vertical line through it: tangent to the unit sphere for x0 = 1, two roots at +-sqrt(1 - x0^2)
+// for x0 < 1, none for x0 > 1.
+Triangle3 circle_at(double x0) {
+  return {{x0 + 0.1, 0, 0}, {x0 - 0.05, 0.08660254037844387, 0}, {x0 - 0.05, -0.08660254037844387, 0}};
+}
+
+BOOST_AUTO_TEST_CASE(tangent_line_and_close_roots_are_never_certified_wrongly) {
+  const auto s = sphere_surface(1.0);
+  const Big w[3] = {1, 1, 1}, c[3] = {0, 0, 0};
+  for (const double x0 : {1.0, 1 - 1e-12, 1 - 1e-9, 1 + 1e-12, 1 - 1e-6}) {
+    const Triangle3 t = circle_at(x0);
+    const SurfaceCenter got = surface_circumcenter(*s, t);
+    const BigLine line = big_line(t);
+    const std::vector<Big> roots = quadric_roots(line, w, c, Big(1));
+    BOOST_TEST_MESSAGE("circle at x0 = 1 - " << 1 - x0 << ": " << to_string(got.status) << ", " << roots.size() << " roots");
+    if (got.status == CenterStatus::certified || got.status == CenterStatus::several_roots) {
+      BOOST_TEST_REQUIRE(roots.size() == 2u);
+      const double d = std::min(distance_to(got.point, line, roots[0]), distance_to(got.point, line, roots[1]));
+      BOOST_TEST(d <= got.bound);
+      if (got.status == CenterStatus::certified) BOOST_TEST(roots[0] != roots[1]);
+    }
+    if (got.status == CenterStatus::no_root) BOOST_TEST(roots.empty());
+  }
+  // Well apart (x0 = 0.999: roots at +-0.0447): two roots in range, proven.
+  const SurfaceCenter two = surface_circumcenter(*s, circle_at(0.999));
+  BOOST_TEST((two.status == CenterStatus::several_roots));
+  // Beyond the sphere: no root, proven.
+  BOOST_TEST((surface_circumcenter(*s, circle_at(1.01)).status == CenterStatus::no_root));
+}
+
+BOOST_AUTO_TEST_CASE(large_triangles_and_triangles_off_the_surface) {
+  const auto s = sphere_surface(1.0);
+  // A triangle on a great circle: o is the sphere's center, the roots at +-1 along the unit normal;
+  // with the range twice the circumradius both are in range.
+  const Triangle3 great{{1, 0, 0}, {0, 1, 0}, {-0.6, -0.8, 0}};
+  BOOST_TEST((surface_circumcenter(*s, great, 2.0).status == CenterStatus::several_roots));
+  // Three points far from the sphere: the line of centers misses it.
+  const Triangle3 far{{5, 5, 5}, {5.1, 5, 5}, {5, 5.1, 5}};
+  BOOST_TEST((surface_circumcenter(*s, far).status == CenterStatus::no_root));
+  // A small triangle on the sphere: certified, at the surface, with a tight bound.
+  const Triangle3 small{on_sphere(1.0, 0.5), on_sphere(1.001, 0.5), on_sphere(1.0, 0.501)};
+  const SurfaceCenter c = surface_circumcenter(*s, small);
+  BOOST_TEST((c.status == CenterStatus::certified));
+  BOOST_TEST(std::fabs(std::hypot(c.point.x, c.point.y, c.point.z) - 1) < 1e-14);
+  BOOST_TEST(c.bound < 1e-14);
+  BOOST_TEST(c.precision == 53);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_throws) {
+  const auto s = sphere_surface(1.0);
+  BOOST_CHECK_THROW(surface_circumcenter(*s, {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}), Error);
+  BOOST_CHECK_THROW(surface_circumcenter(*s, {{0, 0, NAN}, {1, 0, 0}, {0, 1, 0}}), Error);
+  BOOST_CHECK_THROW(surface_circumcenter(*s, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 0.0), Error);
+  BOOST_CHECK_THROW(sphere_surface(-1.0), Error);
+  BOOST_CHECK_THROW(torus_surface(0.3, 1.0), Error);
+  BOOST_CHECK_THROW(ellipsoid_surface(1.0, 0.0, 1.0), Error);
+}
+
+BOOST_AUTO_TEST_CASE(user_surfaces) {
+  // The plane z = 0.25 as a user surface (F = z - 0.25): the center is on the line at z = 0.25.
+  ImplicitCallables f;
+  f.value = [](const Point3& p) { return p.z - 0.25; };
+  f.gradient = [](const Point3&) { return Vector3{0, 0, 1}; };
+  f.value_box = [](const IntervalBox3& b) { return b.z - 0.25; };
+  f.gradient_box = [](const IntervalBox3&) { return std::array<Interval, 3>{0.0, 0.0, 1.0}; };
+  f.name = "plane";
+  const auto s = implicit_surface(f);
+  const SurfaceCenter c = surface_circumcenter(*s, {{0, 0, 0.2}, {1, 0, 0.2}, {0, 1, 0.2}}, 1.0);
+  BOOST_TEST((c.status == CenterStatus::certified));
+  BOOST_TEST(std::fabs(c.point.z - 0.25) <= c.bound + 1e-17);
+  BOOST_TEST(std::fabs(c.point.x - 0.5) <= c.bound + 1e-16);
+  BOOST_TEST(s->describe() == "plane");
+  BOOST_CHECK_THROW(implicit_surface(ImplicitCallables{}), Error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace gq::test

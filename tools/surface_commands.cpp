@@ -1,0 +1,102 @@
+// The curved-surface commands of the CLI (surface_commands.hpp).
+#include "surface_commands.hpp"
+
+#include <gq/kernel/error.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+namespace gq::tools {
+
+namespace {
+
+// A number of a SPEC or of the command line: decimal or hexadecimal, the whole word, finite.
+double parse_number(const std::string& word, const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(word.c_str(), &end);
+  if (word.empty() || end != word.c_str() + word.size() || !std::isfinite(v))
+    throw Error(what + ": '" + word + "' is not a finite number");
+  return v;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+const char* status_word(CenterStatus s) {
+  switch (s) {
+    case CenterStatus::certified: return "certified";
+    case CenterStatus::no_root: return "no_root";
+    case CenterStatus::several_roots: return "several_roots";
+    case CenterStatus::uncertain: return "uncertain";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::shared_ptr<const ImplicitSurface> parse_surface_spec(const std::string& spec) {
+  const auto open = spec.find('(');
+  if (open == std::string::npos || spec.back() != ')')
+    throw Error("surface '" + spec + "': expected NAME(ARGS), e.g. sphere(1), ellipsoid(1,2,3), torus(2,0.5)");
+  const std::string name = trim(spec.substr(0, open));
+  const std::string inside = spec.substr(open + 1, spec.size() - open - 2);
+  if (name == "implicit")
+    throw Error("surface '" + spec + "': implicit(\"EXPR\",...) is not available yet (sphere, ellipsoid and torus are)");
+  std::vector<double> v;
+  std::string item;
+  for (std::size_t i = 0; i <= inside.size(); ++i) {
+    if (i == inside.size() || inside[i] == ',') {
+      v.push_back(parse_number(trim(item), "surface '" + spec + "'"));
+      item.clear();
+    } else {
+      item += inside[i];
+    }
+  }
+  auto want = [&](std::size_t n, const char* form) {
+    if (v.size() != n) throw Error("surface '" + spec + "': " + name + " takes " + std::to_string(n) + " numbers: " + form);
+  };
+  if (name == "sphere") {
+    want(1, "sphere(r)");
+    return sphere_surface(v[0]);
+  }
+  if (name == "ellipsoid") {
+    want(3, "ellipsoid(a,b,c)");
+    return ellipsoid_surface(v[0], v[1], v[2]);
+  }
+  if (name == "torus") {
+    want(2, "torus(R,r)");
+    return torus_surface(v[0], v[1]);
+  }
+  throw Error("surface '" + spec + "': unknown surface '" + name + "' (sphere, ellipsoid, torus)");
+}
+
+int run_circumcenter(const std::vector<std::string_view>& args) {
+  if (args.size() != 10) {
+    std::cerr << "gqmesh: 'circumcenter' takes a SPEC and nine numbers: SPEC ax ay az bx by bz cx cy cz "
+                 "(see gqmesh --help)\n";
+    return 2;
+  }
+  const auto surface = parse_surface_spec(std::string(args[0]));
+  double c[9];
+  for (std::size_t i = 0; i < 9; ++i)
+    c[i] = parse_number(std::string(args[1 + i]), "circumcenter: coordinate " + std::to_string(i + 1));
+  const SurfaceCenter r = surface_circumcenter(*surface, {{c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {c[6], c[7], c[8]}});
+  std::printf("%.17g %.17g %.17g %.17g %s\n", r.point.x, r.point.y, r.point.z, r.bound, status_word(r.status));
+  return 0;
+}
+
+std::string surface_help() {
+  return "  gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz\n"
+         "      the surface circumcenter of the triangle a b c on SPEC (sphere(r), ellipsoid(a,b,c),\n"
+         "      torus(R,r)): where the line of sphere centers meets the surface, found by Newton's method\n"
+         "      and proven by interval Newton. Prints 'x y z bound status' (17 digits): bound is a proven\n"
+         "      distance to the exact center; status certified, no_root, several_roots or uncertain.\n";
+}
+
+}  // namespace gq::tools

@@ -1,0 +1,24 @@
+// The curved-surface commands of the CLI: `gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz`.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <gq/kernel/surface.hpp>
+
+namespace gq::tools {
+
+/// The surface a SPEC names: sphere(r), ellipsoid(a,b,c), torus(R,r). Throws gq::Error with a
+/// message naming what is wrong (implicit("EXPR",...) is not available yet).
+std::shared_ptr<const ImplicitSurface> parse_surface_spec(const std::string& spec);
+
+/// `gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz` (args after the command word): prints
+/// `x y z bound status` with 17 significant digits. Returns the exit status (2: bad usage).
+int run_circumcenter(const std::vector<std::string_view>& args);
+
+/// The help lines of the surface commands.
+std::string surface_help();
+
+}  // namespace gq::tools
