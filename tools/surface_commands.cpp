@@ -2,6 +2,7 @@
 #include "surface_commands.hpp"
 
 #include <gq/kernel/error.hpp>
+#include <gq/kernel/expression.hpp>
 
 #include <cerrno>
 #include <cmath>
@@ -46,16 +47,28 @@ std::shared_ptr<const ImplicitSurface> parse_surface_spec(const std::string& spe
     throw Error("surface '" + spec + "': expected NAME(ARGS), e.g. sphere(1), ellipsoid(1,2,3), torus(2,0.5)");
   const std::string name = trim(spec.substr(0, open));
   const std::string inside = spec.substr(open + 1, spec.size() - open - 2);
-  if (name == "implicit")
-    throw Error("surface '" + spec + "': implicit(\"EXPR\",...) is not available yet (sphere, ellipsoid and torus are)");
+  std::string rest = inside;
+  std::string expression;
+  if (name == "implicit") {
+    // implicit("EXPR",xmin,ymin,zmin,xmax,ymax,zmax): the quoted expression, then the box.
+    const auto q1 = inside.find('"'), q2 = inside.find('"', q1 == std::string::npos ? 0 : q1 + 1);
+    if (q1 == std::string::npos || q2 == std::string::npos || trim(inside.substr(0, q1)) != "")
+      throw Error("surface '" + spec + "': implicit takes a quoted expression and a box: implicit(\"EXPR\",xmin,ymin,zmin,xmax,ymax,zmax)");
+    expression = inside.substr(q1 + 1, q2 - q1 - 1);
+    rest = trim(inside.substr(q2 + 1));
+    if (rest.empty() || rest[0] != ',')
+      throw Error("surface '" + spec + "': implicit needs the box after the expression: implicit(\"EXPR\",xmin,ymin,zmin,xmax,ymax,zmax)");
+    rest = rest.substr(1);
+  }
   std::vector<double> v;
   std::string item;
-  for (std::size_t i = 0; i <= inside.size(); ++i) {
-    if (i == inside.size() || inside[i] == ',') {
+  const std::string& inside_numbers = rest;
+  for (std::size_t i = 0; i <= inside_numbers.size(); ++i) {
+    if (i == inside_numbers.size() || inside_numbers[i] == ',') {
       v.push_back(parse_number(trim(item), "surface '" + spec + "'"));
       item.clear();
     } else {
-      item += inside[i];
+      item += inside_numbers[i];
     }
   }
   auto want = [&](std::size_t n, const char* form) {
@@ -73,7 +86,13 @@ std::shared_ptr<const ImplicitSurface> parse_surface_spec(const std::string& spe
     want(2, "torus(R,r)");
     return torus_surface(v[0], v[1]);
   }
-  throw Error("surface '" + spec + "': unknown surface '" + name + "' (sphere, ellipsoid, torus)");
+  if (name == "implicit") {
+    want(6, "implicit(\"EXPR\",xmin,ymin,zmin,xmax,ymax,zmax)");
+    if (!(v[0] < v[3] && v[1] < v[4] && v[2] < v[5]))
+      throw Error("surface '" + spec + "': the box's minimum must be below its maximum in each coordinate");
+    return expression_surface(expression);
+  }
+  throw Error("surface '" + spec + "': unknown surface '" + name + "' (sphere, ellipsoid, torus, implicit)");
 }
 
 int run_circumcenter(const std::vector<std::string_view>& args) {
@@ -94,7 +113,9 @@ int run_circumcenter(const std::vector<std::string_view>& args) {
 std::string surface_help() {
   return "  gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz\n"
          "      the surface circumcenter of the triangle a b c on SPEC (sphere(r), ellipsoid(a,b,c),\n"
-         "      torus(R,r)): where the line of sphere centers meets the surface, found by Newton's method\n"
+         "      torus(R,r), implicit(\"EXPR\",xmin,ymin,zmin,xmax,ymax,zmax) with EXPR in x, y, z using\n"
+         "      + - * / ^ sqrt sin cos exp log abs pi e): where the line of sphere centers meets the\n"
+         "      surface, found by Newton's method\n"
          "      and proven by interval Newton. Prints 'x y z bound status' (17 digits): bound is a proven\n"
          "      distance to the exact center; status certified, no_root, several_roots or uncertain.\n";
 }

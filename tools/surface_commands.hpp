@@ -10,8 +10,8 @@
 
 namespace gq::tools {
 
-/// The surface a SPEC names: sphere(r), ellipsoid(a,b,c), torus(R,r). Throws gq::Error with a
-/// message naming what is wrong (implicit("EXPR",...) is not available yet).
+/// The surface a SPEC names: sphere(r), ellipsoid(a,b,c), torus(R,r),
+/// implicit("EXPR",xmin,ymin,zmin,xmax,ymax,zmax). Throws gq::Error naming what is wrong.
 std::shared_ptr<const ImplicitSurface> parse_surface_spec(const std::string& spec);
 
 /// `gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz` (args after the command word): prints

@@ -49,4 +49,4 @@ gq_add_kernel_tests(test_kernel_counters_compiled_in gq::kernel_counted kernel_c
 
 add_executable(test_kernel_surfaces surfaces.cpp)
 gq_add_kernel_tests(test_kernel_surfaces gq::kernel kernel surface_circumcenter_contains_the_true_center
-                    surface_circumcenter_statuses)
+                    surface_circumcenter_statuses expressions)

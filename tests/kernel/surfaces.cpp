@@ -9,6 +9,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <gq/kernel/error.hpp>
+#include <gq/kernel/expression.hpp>
 #include <gq/kernel/surface.hpp>
 
 #include <boost/multiprecision/mpfr.hpp>
@@ -270,6 +271,21 @@ BOOST_AUTO_TEST_CASE(torus) {
               size <= 0.05);
 }
 
+// The same surfaces given as text: the library's own evaluation of the expression, in doubles and
+// intervals with derivatives, against the same oracles.
+BOOST_AUTO_TEST_CASE(expression_surfaces) {
+  // The oracle's weights are 1 over the doubles the text's 0.49 and 0.25 stand for.
+  const double a = 1.0, b = 0.7, cc = 0.5;
+  const Quadric q{{Big(1), 1 / Big(0.49), 1 / Big(0.25)}, {0, 0, 0}, 1};
+  q.run("implicit(x^2 + y^2/0.49 + z^2/0.25 - 1)", *expression_surface("x^2 + y^2/0.49 + z^2/0.25 - 1"), 20000, 15,
+        [&](double u, double v) {
+          return Point3{a * std::sin(v) * std::cos(u), b * std::sin(v) * std::sin(u), cc * std::cos(v)};
+        });
+  const Quadric sphere{{1, 1, 1}, {0, 0, 0}, 1};
+  sphere.run("implicit(x*x + y*y + z*z - 1)", *expression_surface("x*x + y*y + z*z - 1"), 20000, 16,
+             [](double u, double v) { return on_sphere(v, u); });
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(surface_circumcenter_statuses)
@@ -348,6 +364,122 @@ BOOST_AUTO_TEST_CASE(user_surfaces) {
   BOOST_TEST(std::fabs(c.point.x - 0.5) <= c.bound + 1e-16);
   BOOST_TEST(s->describe() == "plane");
   BOOST_CHECK_THROW(implicit_surface(ImplicitCallables{}), Error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// --- Expressions -------------------------------------------------------------------------------
+
+namespace {
+
+// Each case: the text, and the same function over Big (MPFR, 266 bits) written by hand (each
+// lambda returns Big, not an expression template that would outlive its locals).
+struct ExpressionCase {
+  const char* text;
+  std::function<Big(const Big&, const Big&, const Big&)> f;
+  double lo, hi;  // the box the samples come from (each coordinate)
+};
+
+const std::vector<ExpressionCase>& expression_cases() {
+  using boost::multiprecision::abs;
+  static const std::vector<ExpressionCase> cases = {
+      {"x^2 + y^2 + z^2 - 1", [](const Big& x, const Big& y, const Big& z) -> Big { return x * x + y * y + z * z - 1; }, -2, 2},
+      {"sin(x)*cos(y) + exp(z/3)", [](const Big& x, const Big& y, const Big& z) -> Big { return sin(x) * cos(y) + exp(z / 3); }, -4, 4},
+      {"sqrt(x*x + 1) - log(y + 3)", [](const Big& x, const Big& y, const Big&) -> Big { return sqrt(x * x + 1) - log(y + 3); }, -2, 2},
+      {"-x^2 + 2^3^2 * y", [](const Big& x, const Big& y, const Big&) -> Big { return -(x * x) + 512 * y; }, -3, 3},
+      {"abs(x - y) + x^-2", [](const Big& x, const Big& y, const Big&) -> Big { return abs(x - y) + 1 / (x * x); }, 0.5, 3},
+      {"pi*e*z + 0x1p-3*x", [](const Big& x, const Big&, const Big& z) -> Big {
+         return boost::math::constants::pi<Big>() * boost::math::constants::e<Big>() * z + x / 8;
+       }, -1, 1},
+      {"(x + y)^1.5 - z^3", [](const Big& x, const Big& y, const Big& z) -> Big { return pow(x + y, Big(1.5)) - z * z * z; }, 0.25, 2},
+      {"tan(x/2) + floor(3*y) * ceil(z) + min(x, y) - max(y, z) + pow(2, x) + hypot(x, z)",
+       [](const Big& x, const Big& y, const Big& z) -> Big {
+         return tan(x / 2) + floor(3 * y) * ceil(z) + (x < y ? x : y) - (y > z ? y : z) + pow(Big(2), x) +
+                sqrt(x * x + z * z);
+       }, -1.5, 1.5},
+      {"(x^2 + y^2 + z^2 + 0.91)^2 - 4*(x^2 + y^2)", [](const Big& x, const Big& y, const Big& z) -> Big {
+         const Big s = x * x + y * y + z * z + Big(0.91);
+         return s * s - 4 * (x * x + y * y);
+       }, -1.5, 1.5},
+  };
+  return cases;
+}
+
+Big big_of(double v) { return Big(v); }
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(expressions)
+
+BOOST_AUTO_TEST_CASE(parse_errors_name_the_position) {
+  for (const char* bad : {"", "x +", "foo(x)", "sin x", "(x", "x^", "1e999", "x y", "2 * ", "sqrt(x", "x $ y", "min(x)",
+                          "hypot(x, y", "w + 1"}) {
+    bool threw = false;
+    try {
+      (void)Expression::parse(bad);
+    } catch (const Error& e) {
+      threw = std::string(e.what()).find("position") != std::string::npos;
+    }
+    BOOST_TEST(threw, "'" << bad << "'");
+  }
+}
+
+// Values and gradients in doubles near the MPFR ones; interval enclosures of values and gradients
+// contain the MPFR value and the MPFR central difference (h = 1e-40, good to about 1e-40) at sample
+// points of the box.
+BOOST_AUTO_TEST_CASE(values_gradients_and_enclosures) {
+  Rng rng(21);
+  for (const ExpressionCase& c : expression_cases()) {
+    const Expression f = Expression::parse(c.text);
+    std::size_t bad_value = 0, bad_gradient = 0, outside = 0;
+    for (int k = 0; k < 300; ++k) {
+      // A box: a random center in [lo, hi], a random width from 1e-12 to 0.1 of the span.
+      const double span = c.hi - c.lo, w = span * std::pow(10.0, -1 - 11 * rng.unit());
+      double lo[3], hi[3];
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = c.lo + (span - w) * rng.unit();
+        hi[i] = lo[i] + w;
+      }
+      const IntervalBox3 box{Interval(lo[0], hi[0]), Interval(lo[1], hi[1]), Interval(lo[2], hi[2])};
+      const Interval value = f.value(box);
+      const std::array<Interval, 3> grad = f.gradient(box);
+      for (int j = 0; j < 8; ++j) {
+        const Point3 p{lo[0] + (hi[0] - lo[0]) * rng.unit(), lo[1] + (hi[1] - lo[1]) * rng.unit(),
+                       lo[2] + (hi[2] - lo[2]) * rng.unit()};
+        const Big X = big_of(p.x), Y = big_of(p.y), Z = big_of(p.z);
+        const Big exact = c.f(X, Y, Z);
+        if (!(big_of(value.lo()) <= exact && exact <= big_of(value.hi()))) ++outside;
+        const double v = f.value(p);
+        if (!(abs(Big(v) - exact) <= Big(1e-13) * (1 + abs(exact)))) ++bad_value;
+        const Vector3 g = f.gradient(p);
+        const double gd[3] = {g.x, g.y, g.z};
+        const Big h("1e-40");
+        const Big partial[3] = {(c.f(X + h, Y, Z) - c.f(X - h, Y, Z)) / (2 * h),
+                                (c.f(X, Y + h, Z) - c.f(X, Y - h, Z)) / (2 * h),
+                                (c.f(X, Y, Z + h) - c.f(X, Y, Z - h)) / (2 * h)};
+        for (int i = 0; i < 3; ++i) {
+          // (The central difference's own error: about 1e-80 / h from MPFR's rounding.)
+          const Big slack = Big(1e-30) * (1 + abs(partial[i]));
+          if (!(big_of(grad[static_cast<std::size_t>(i)].lo()) <= partial[i] + slack &&
+                partial[i] - slack <= big_of(grad[static_cast<std::size_t>(i)].hi())))
+            ++outside;
+          if (!(abs(Big(gd[i]) - partial[i]) <= Big(1e-11) * (1 + abs(partial[i])))) ++bad_gradient;
+        }
+      }
+    }
+    BOOST_TEST(outside == 0u, c.text << ": " << outside << " values outside their enclosures");
+    BOOST_TEST(bad_value == 0u, c.text);
+    BOOST_TEST(bad_gradient == 0u, c.text);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(undefined_parts_give_the_whole_line) {
+  const Expression f = Expression::parse("sqrt(x) + log(y) + 1/z");
+  const Interval v = f.value(IntervalBox3{Interval(-1.0, 1.0), Interval(1.0, 2.0), Interval(1.0, 2.0)});
+  BOOST_TEST((v.lo() == -INFINITY && v.hi() == INFINITY));
+  const Interval w = f.value(IntervalBox3{Interval(1.0, 2.0), Interval(1.0, 2.0), Interval(-1.0, 1.0)});
+  BOOST_TEST((w.lo() == -INFINITY && w.hi() == INFINITY));
+  BOOST_TEST(expression_surface("x^2 + y^2 + z^2 - 4")->describe() == "implicit(\"x^2 + y^2 + z^2 - 4\")");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -44,6 +44,11 @@ gq_cli_test(cli_circumcenter_reports_no_root EXIT 0 ARGS circumcenter "torus(2,0
 gq_cli_test(cli_circumcenter_rejects_a_bad_spec EXIT 1 ARGS circumcenter "cube(1)" 0 0 0 1 0 0 0 1 0 STDERR "unknown surface 'cube'")
 gq_cli_test(cli_circumcenter_rejects_a_bad_radius EXIT 1 ARGS circumcenter "sphere(-1)" 0 0 0 1 0 0 0 1 0 STDERR "radius")
 gq_cli_test(cli_circumcenter_rejects_a_bad_number EXIT 1 ARGS circumcenter "sphere(1)" 0 0 0 1 0 0 0 1 x STDERR "'x' is not a finite number")
+gq_cli_test(cli_circumcenter_on_an_implicit_sphere EXIT 0
+            ARGS circumcenter "implicit(\"x^2 + y^2 + z^2 - 1\",-2,-2,-2,2,2,2)" 0.6 0 0.8 0.6008 0.0001 0.7994 0.5995 0.0008 0.8003
+            STDOUT "^0[.]6[0-9]+ [0-9.e-]+ 0[.][0-9]+ [0-9.e-]+ certified\n$" QUIET)
+gq_cli_test(cli_circumcenter_rejects_a_bad_expression EXIT 1
+            ARGS circumcenter "implicit(\"x^2 + (y\",-1,-1,-1,1,1,1)" 0 0 0 1 0 0 0 1 0 STDERR "position 9")
 gq_cli_test(cli_circumcenter_needs_nine_numbers EXIT 2 ARGS circumcenter "sphere(1)" 0 0 0 STDERR "nine numbers")
 gq_cli_test(cli_circumcenter_rejects_a_degenerate_triangle EXIT 1 ARGS circumcenter "sphere(1)" 0 0 0 1 1 1 2 2 2 STDERR "degenerate")
 

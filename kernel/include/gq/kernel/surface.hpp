@@ -9,8 +9,9 @@
 // bound it returns holds for the exact center of the exact input points.
 //
 // This is the first part of the curved-surface kernel: implicit surfaces (sphere, ellipsoid,
-// torus, any user surface that can be evaluated in doubles and intervals) and their circumcenter.
-// Not yet here: the expression form, parametric patches (and Krawczyk's operator for them),
+// torus, any user surface that can be evaluated in doubles and intervals, and expressions:
+// <gq/kernel/expression.hpp>) and their circumcenter. Not yet here: parametric patches (and
+// Krawczyk's operator for them),
 // boundary curves and their equidistant point, the surface in-circle test, and the MPFR retry
 // when double intervals cannot prove an answer (status `uncertain` until then).
 #pragma once
