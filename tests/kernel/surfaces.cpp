@@ -1,7 +1,8 @@
 // The certified surface circumcenter (gq::surface_circumcenter) against an independent oracle in
 // MPFR at 256 bits: the line of centers o + t n computed from the exact double inputs, its
 // intersection with the surface solved in closed form for the sphere and the ellipsoid (a
-// quadratic in t) and by Newton's method with a checked sign change for the torus. For every
+// quadratic in t) and by Newton's method with a checked sign change for the torus (10^5 triangles
+// per size class, a tenth under AddressSanitizer). For every
 // certified answer the oracle's center must lie within the returned bound, every time; the
 // median bound relative to the circumradius is reported. Hard cases: a tangent line, two roots
 // close together, a triangle as large as the sphere, a triangle off the surface.
@@ -122,6 +123,14 @@ bool status_agrees(const Triangle3& t, const SurfaceCenter& c, const std::vector
   return true;  // uncertain: nothing claimed
 }
 
+// Under AddressSanitizer (the CI's second run, there for memory errors) each count is a tenth: the
+// MPFR oracle allocates on every operation, and the full counts take seven minutes there.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t count_divisor = 10;
+#else
+constexpr std::size_t count_divisor = 1;
+#endif
+
 struct Tally {
   std::size_t certified = 0, other = 0, outside = 0, shapely_other = 0;
   std::size_t by_status[4] = {};
@@ -139,6 +148,7 @@ void run_class(const char* name, const ImplicitSurface& s, std::size_t n, double
                const std::function<Point3(double, double)>& param, const std::function<bool(const Triangle3&, const SurfaceCenter&, Big&, BigLine&)>& oracle,
                bool all_certified,
                const std::function<bool(const Triangle3&, const SurfaceCenter&)>& check_other = {}) {
+  n /= count_divisor;
   Rng rng(seed);
   Tally tally;
   for (std::size_t i = 0; i < n; ++i) {
@@ -189,6 +199,7 @@ void run_class(const char* name, const ImplicitSurface& s, std::size_t n, double
 }
 
 constexpr double sizes[] = {1e-6, 1e-3, 0.05, 0.3};
+
 
 bool nearest(const std::vector<Big>& roots, Big& out) {
   if (roots.empty()) return false;
