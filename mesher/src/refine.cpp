@@ -158,14 +158,15 @@ bool angle_below_60(const Point2& apex, const Point2& a, const Point2& b) {
 
 double angle_degrees(const Point2& apex, const Point2& a, const Point2& b) {
   double ux = a.x - apex.x, uy = a.y - apex.y, wx = b.x - apex.x, wy = b.y - apex.y;
-  // Scaled by a power of two first: the products neither overflow nor underflow.
-  const double m = std::max({std::fabs(ux), std::fabs(uy), std::fabs(wx), std::fabs(wy)});
-  if (!(m > 0) || !std::isfinite(m)) return 0.0;
-  const int e = std::ilogb(m);
-  ux = std::ldexp(ux, -e);
-  uy = std::ldexp(uy, -e);
-  wx = std::ldexp(wx, -e);
-  wy = std::ldexp(wy, -e);
+  // Each vector scaled by its own power of two first (the angle does not change): the products
+  // neither overflow nor underflow, even when one vector is subnormal and the other is not.
+  const double mu = std::max(std::fabs(ux), std::fabs(uy)), mw = std::max(std::fabs(wx), std::fabs(wy));
+  if (!(mu > 0) || !(mw > 0) || !std::isfinite(mu) || !std::isfinite(mw)) return 0.0;
+  const int eu = std::ilogb(mu), ew = std::ilogb(mw);
+  ux = std::ldexp(ux, -eu);
+  uy = std::ldexp(uy, -eu);
+  wx = std::ldexp(wx, -ew);
+  wy = std::ldexp(wy, -ew);
   return std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180.0 / 3.14159265358979323846;
 }
 
