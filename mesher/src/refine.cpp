@@ -253,6 +253,7 @@ class Refiner {
   // the shortest edge at it; a triangle's scale is the least of those at the vertices of the
   // first-phase triangle holding its centroid.
   bool phase_two_ = false;
+  const AngleBound thirty_{30.0};  // the bound the second phase never leaves a triangle below
   std::optional<Triangulation> phase_one_;
   std::vector<double> scale_;
   TriangleId scale_hint_ = no_index;
@@ -556,7 +557,7 @@ void Refiner::refine_triangle(const Entry& e) {
   // The second phase leaves a triangle that is small for its place in the first phase's mesh, has
   // its smallest angle at least 30 degrees and fails on shape only.
   if (phase_two_ && rr < scale_at({(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3}) / 4 &&
-      !smallest_angle_below(tri, AngleBound(30.0)) && !fails_size(e.t, a, b, c)) {
+      !smallest_angle_below(tri, thirty_) && !fails_size(e.t, a, b, c)) {
     give_up(e, Reason::angle_unreachable);
     return;
   }
