@@ -1,6 +1,6 @@
 // Expressions in x, y, z (<gq/kernel/expression.hpp>): a recursive-descent parser to a postfix
-// program, and one evaluator over four number types: double, Interval, and forward-mode dual
-// numbers (value and three partials) over each.
+// program, and one evaluator over six number types: double, Interval, BigInterval, and forward-mode
+// dual numbers (value and three partials) over each.
 #include <gq/kernel/expression.hpp>
 
 #include <gq/kernel/error.hpp>
@@ -284,6 +284,41 @@ Interval dsign(const Interval& a) {
   return Interval(-1.0, 1.0);  // (the derivative's hull where abs is not differentiable)
 }
 
+// BigInterval: MPFR's correctly rounded functions (<gq/kernel/big_interval.hpp>).
+BigInterval from_constant(double v, const BigInterval&) { return BigInterval(v); }
+BigInterval fpow(const BigInterval& a, const BigInterval& b) { return exp(b * log(a)); }
+BigInterval dsqrt(const BigInterval& a) { return sqrt(a); }
+BigInterval dsin(const BigInterval& a) { return sin(a); }
+BigInterval dcos(const BigInterval& a) { return cos(a); }
+BigInterval dexp(const BigInterval& a) { return exp(a); }
+BigInterval dlog(const BigInterval& a) { return log(a); }
+BigInterval dabs(const BigInterval& a) { return abs(a); }
+BigInterval dtan(const BigInterval& a) { return tan(a); }
+BigInterval dfloor(const BigInterval& a) { return floor(a); }
+BigInterval dceil(const BigInterval& a) { return ceil(a); }
+BigInterval dmin(const BigInterval& a, const BigInterval& b) { return min(a, b); }
+BigInterval dmax(const BigInterval& a, const BigInterval& b) { return max(a, b); }
+BigInterval dhypot(const BigInterval& a, const BigInterval& b) { return sqrt(square(a) + square(b)); }
+BigInterval step_slope(const BigInterval& a) {
+  const Interval f = floor(a).to_interval(), c = ceil(a).to_interval();
+  return f.is_point() && c.is_point() ? BigInterval(0.0) : BigInterval::whole();
+}
+int choice(const BigInterval& a, const BigInterval& b, bool minimum) {
+  if (minimum ? mpfr_less_p(a.hi(), b.lo()) != 0 : mpfr_greater_p(a.lo(), b.hi()) != 0) return -1;
+  if (minimum ? mpfr_less_p(b.hi(), a.lo()) != 0 : mpfr_greater_p(b.lo(), a.hi()) != 0) return 1;
+  return 0;
+}
+BigInterval hull_of(const BigInterval& a, const BigInterval& b) { return hull(a, b); }
+BigInterval dsign(const BigInterval& a) {
+  switch (a.sign()) {
+    case UncertainSign::positive: return BigInterval(1.0);
+    case UncertainSign::negative: return BigInterval(-1.0);
+    default: return BigInterval(-1.0, 1.0);
+  }
+}
+BigInterval pi_of(const BigInterval&) { return BigInterval::pi(); }
+BigInterval e_of(const BigInterval&) { return BigInterval::e(); }
+
 double pi_of(double) { return std::numbers::pi; }
 double e_of(double) { return std::numbers::e; }
 Interval pi_of(const Interval&) { return widen(std::numbers::pi, std::numbers::pi); }
@@ -488,6 +523,18 @@ std::array<Interval, 3> Expression::gradient(const IntervalBox3& b) const {
   return {r.d[0], r.d[1], r.d[2]};
 }
 
+BigInterval Expression::value(const BigIntervalBox3& b) const {
+  const BigInterval v[3] = {b.x, b.y, b.z};
+  return run(program_, v);
+}
+
+std::array<BigInterval, 3> Expression::gradient(const BigIntervalBox3& b) const {
+  const BigInterval one(1.0), zero(0.0);
+  const Dual<BigInterval> v[3] = {make(b.x, one, zero, zero), make(b.y, zero, one, zero), make(b.z, zero, zero, one)};
+  const Dual<BigInterval> r = run(program_, v);
+  return {r.d[0], r.d[1], r.d[2]};
+}
+
 std::shared_ptr<const ImplicitSurface> expression_surface(std::string_view text) {
   const auto f = std::make_shared<const Expression>(Expression::parse(text));
   ImplicitCallables c;
@@ -495,6 +542,8 @@ std::shared_ptr<const ImplicitSurface> expression_surface(std::string_view text)
   c.gradient = [f](const Point3& p) { return f->gradient(p); };
   c.value_box = [f](const IntervalBox3& b) { return f->value(b); };
   c.gradient_box = [f](const IntervalBox3& b) { return f->gradient(b); };
+  c.value_big = [f](const BigIntervalBox3& b) { return f->value(b); };
+  c.gradient_big = [f](const BigIntervalBox3& b) { return f->gradient(b); };
   c.name = "implicit(\"" + f->text() + "\")";
   return implicit_surface(std::move(c));
 }

@@ -16,6 +16,7 @@
 #include <gq/kernel/surface.hpp>
 
 #include <gq/kernel/error.hpp>
+#include <gq/kernel/predicates.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +45,8 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw Error(what);
 }
 
+// The built-in surfaces' enclosures are written once over the interval type I (Interval or
+// BigInterval).
 class Sphere final : public ImplicitSurface {
  public:
   Sphere(double r, const Point3& c) : r_(r), c_(c) {}
@@ -52,15 +55,22 @@ class Sphere final : public ImplicitSurface {
     return x * x + y * y + z * z - r_ * r_;
   }
   Vector3 gradient(const Point3& p) const override { return {2 * (p.x - c_.x), 2 * (p.y - c_.y), 2 * (p.z - c_.z)}; }
-  Interval value(const IntervalBox3& b) const override {
-    return square(b.x - c_.x) + square(b.y - c_.y) + square(b.z - c_.z) - Interval(r_) * Interval(r_);
-  }
-  std::array<Interval, 3> gradient(const IntervalBox3& b) const override {
-    return {Interval(2.0) * (b.x - c_.x), Interval(2.0) * (b.y - c_.y), Interval(2.0) * (b.z - c_.z)};
-  }
+  Interval value(const IntervalBox3& b) const override { return value_of(b); }
+  std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return gradient_of(b); }
+  bool has_big_enclosures() const override { return true; }
+  BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
+  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
   std::string describe() const override { return "sphere(" + number(r_) + ")"; }
 
  private:
+  template <class I>
+  I value_of(const IBox3<I>& b) const {
+    return square(b.x - I(c_.x)) + square(b.y - I(c_.y)) + square(b.z - I(c_.z)) - I(r_) * I(r_);
+  }
+  template <class I>
+  std::array<I, 3> gradient_of(const IBox3<I>& b) const {
+    return {I(2.0) * (b.x - I(c_.x)), I(2.0) * (b.y - I(c_.y)), I(2.0) * (b.z - I(c_.z))};
+  }
   double r_;
   Point3 c_;
 };
@@ -75,16 +85,23 @@ class Ellipsoid final : public ImplicitSurface {
   Vector3 gradient(const Point3& p) const override {
     return {2 * p.x / (a_ * a_), 2 * p.y / (b_ * b_), 2 * p.z / (c_ * c_)};
   }
-  Interval value(const IntervalBox3& b) const override {
-    return square(b.x / a_) + square(b.y / b_) + square(b.z / c_) - Interval(1.0);
-  }
-  std::array<Interval, 3> gradient(const IntervalBox3& b) const override {
-    const Interval two(2.0);
-    return {two * b.x / square(Interval(a_)), two * b.y / square(Interval(b_)), two * b.z / square(Interval(c_))};
-  }
+  Interval value(const IntervalBox3& b) const override { return value_of(b); }
+  std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return gradient_of(b); }
+  bool has_big_enclosures() const override { return true; }
+  BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
+  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
   std::string describe() const override { return "ellipsoid(" + number(a_) + "," + number(b_) + "," + number(c_) + ")"; }
 
  private:
+  template <class I>
+  I value_of(const IBox3<I>& b) const {
+    return square(b.x / I(a_)) + square(b.y / I(b_)) + square(b.z / I(c_)) - I(1.0);
+  }
+  template <class I>
+  std::array<I, 3> gradient_of(const IBox3<I>& b) const {
+    const I two(2.0);
+    return {two * b.x / square(I(a_)), two * b.y / square(I(b_)), two * b.z / square(I(c_))};
+  }
   double a_, b_, c_;
 };
 
@@ -100,19 +117,26 @@ class Torus final : public ImplicitSurface {
     const double r2 = 8 * big_ * big_;
     return {4 * s * p.x - r2 * p.x, 4 * s * p.y - r2 * p.y, 4 * s * p.z};
   }
-  Interval value(const IntervalBox3& b) const override {
-    const Interval xy = square(b.x) + square(b.y);
-    const Interval s = xy + square(b.z) + square(Interval(big_)) - square(Interval(small_));
-    return square(s) - Interval(4.0) * square(Interval(big_)) * xy;
-  }
-  std::array<Interval, 3> gradient(const IntervalBox3& b) const override {
-    const Interval s = square(b.x) + square(b.y) + square(b.z) + square(Interval(big_)) - square(Interval(small_));
-    const Interval k = Interval(4.0) * s - Interval(8.0) * square(Interval(big_));
-    return {k * b.x, k * b.y, Interval(4.0) * s * b.z};
-  }
+  Interval value(const IntervalBox3& b) const override { return value_of(b); }
+  std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return gradient_of(b); }
+  bool has_big_enclosures() const override { return true; }
+  BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
+  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
   std::string describe() const override { return "torus(" + number(big_) + "," + number(small_) + ")"; }
 
  private:
+  template <class I>
+  I value_of(const IBox3<I>& b) const {
+    const I xy = square(b.x) + square(b.y);
+    const I s = xy + square(b.z) + square(I(big_)) - square(I(small_));
+    return square(s) - I(4.0) * square(I(big_)) * xy;
+  }
+  template <class I>
+  std::array<I, 3> gradient_of(const IBox3<I>& b) const {
+    const I s = square(b.x) + square(b.y) + square(b.z) + square(I(big_)) - square(I(small_));
+    const I k = I(4.0) * s - I(8.0) * square(I(big_));
+    return {k * b.x, k * b.y, I(4.0) * s * b.z};
+  }
   double big_, small_;
 };
 
@@ -123,107 +147,269 @@ class Callables final : public ImplicitSurface {
   Vector3 gradient(const Point3& p) const override { return f_.gradient(p); }
   Interval value(const IntervalBox3& b) const override { return f_.value_box(b); }
   std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return f_.gradient_box(b); }
+  bool has_big_enclosures() const override { return f_.value_big && f_.gradient_big; }
+  BigInterval value(const BigIntervalBox3& b) const override {
+    if (!f_.value_big) return ImplicitSurface::value(b);
+    return f_.value_big(b);
+  }
+  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override {
+    if (!f_.gradient_big) return ImplicitSurface::gradient(b);
+    return f_.gradient_big(b);
+  }
   std::string describe() const override { return f_.name; }
 
  private:
   ImplicitCallables f_;
 };
 
-// The line of centers, enclosed: o and n as interval boxes, and in doubles.
-struct CenterLine {
-  Vec3<Interval> io{}, in{};
-  Point3 o{};
-  Vector3 n{};
-  double radius = 0.0;  // the circumradius in space (approximate)
+// --- The interval types' common face -------------------------------------------------------------
+
+bool zero_in(const Interval& x) { return !(x.lo() > 0.0 || x.hi() < 0.0); }
+bool zero_in(const BigInterval& x) { return x.contains_zero(); }
+bool inside(const Interval& inner, const Interval& outer) {
+  return outer.lo() < inner.lo() && inner.hi() < outer.hi();
+}
+bool inside(const BigInterval& inner, const BigInterval& outer) { return inner.strictly_inside(outer); }
+bool overlap(const Interval& a, const Interval& b) { return a.lo() <= b.hi() && b.lo() <= a.hi(); }
+bool overlap(const BigInterval& a, const BigInterval& b) { return a.overlaps(b); }
+// The common part. Pre: overlap(a, b).
+Interval common(const Interval& a, const Interval& b) {
+  return Interval(std::max(a.lo(), b.lo()), std::min(a.hi(), b.hi()));
+}
+BigInterval common(const BigInterval& a, const BigInterval& b) { return a.meet(b); }
+bool unbounded(const Interval& x) { return !(std::isfinite(x.lo()) && std::isfinite(x.hi())); }
+bool unbounded(const BigInterval& x) { return !(std::isfinite(x.lo_down()) && std::isfinite(x.hi_up())); }
+double width_of(const Interval& x) { return x.width(); }
+double width_of(const BigInterval& x) { return x.width_up(); }
+Interval outward(const Interval& x) { return x; }
+Interval outward(const BigInterval& x) { return x.to_interval(); }
+// A point of x near its middle (x itself if it has no point strictly between its bounds).
+Interval middle_of(const Interval& x) {
+  const double m = x.lo() / 2 + x.hi() / 2;
+  return Interval(m >= x.lo() && m <= x.hi() ? m : x.lo());
+}
+BigInterval middle_of(const BigInterval& x) { return x.middle(); }
+// The two halves; false when x is too narrow to split at its precision.
+bool halves(const Interval& x, Interval& left, Interval& right) {
+  const double m = x.lo() / 2 + x.hi() / 2;
+  if (!(m > x.lo() && m < x.hi())) return false;
+  left = Interval(x.lo(), m);
+  right = Interval(m, x.hi());
+  return true;
+}
+bool halves(const BigInterval& x, BigInterval& left, BigInterval& right) {
+  x.split(left, right);
+  return left.width_up() < x.width_up() && right.width_up() < x.width_up();
+}
+// x widened by pad on both sides, within `range`.
+Interval padded(const Interval& x, double pad, const Interval& range) {
+  return Interval(std::max(range.lo(), x.lo() - pad), std::min(range.hi(), x.hi() + pad));
+}
+BigInterval padded(const BigInterval& x, double pad, const BigInterval& range) {
+  return (x + BigInterval(-pad, pad)).meet(range);
+}
+// The smallest |u| over x, rounded down.
+double nearest(const Interval& x) {
+  return zero_in(x) ? 0.0 : std::min(std::fabs(x.lo()), std::fabs(x.hi()));
+}
+double nearest(const BigInterval& x) { return x.magnitude_low(); }
+
+// --- The line of centers -----------------------------------------------------------------------------
+
+// The line of centers o + u n, with o and n enclosed in I from the exact points.
+template <class I>
+struct Line {
+  detail::Vec3<I> o, n;
+  I den;  // 2 |n|^2: positive (proven) unless the enclosure is too wide
 };
 
-CenterLine center_line(const Triangle3& t) {
+template <class I>
+Line<I> enclose_line(const Triangle3& t) {
   const Point3 &a = t.a, &b = t.b, &c = t.c;
-  require(is_finite(a) && is_finite(b) && is_finite(c), "surface_circumcenter: a vertex is not finite");
-  CenterLine l;
-  const Vec3<Interval> ib{Interval(b.x) - a.x, Interval(b.y) - a.y, Interval(b.z) - a.z};
-  const Vec3<Interval> ic{Interval(c.x) - a.x, Interval(c.y) - a.y, Interval(c.z) - a.z};
-  Interval iden;
-  const Vec3<Interval> iu = detail::circumcenter_offset(ib, ic, iden);
-  require(iden.sign() == UncertainSign::positive,
-          "surface_circumcenter: the triangle is degenerate (or too flat for double intervals)");
-  l.io = {Interval(a.x) + iu.x, Interval(a.y) + iu.y, Interval(a.z) + iu.z};
-  l.in = detail::cross(ib, ic);
-  const Vec3<double> db{b.x - a.x, b.y - a.y, b.z - a.z}, dc{c.x - a.x, c.y - a.y, c.z - a.z};
-  double den = 0;
-  const Vec3<double> u = detail::circumcenter_offset(db, dc, den);
-  l.o = {a.x + u.x, a.y + u.y, a.z + u.z};
-  const Vec3<double> n = detail::cross(db, dc);
-  l.n = {n.x, n.y, n.z};
-  l.radius = std::hypot(u.x, u.y, u.z);
-  require(is_finite(l.o) && std::isfinite(l.n.x) && std::isfinite(l.n.y) && std::isfinite(l.n.z) &&
-              std::isfinite(l.radius),
-          "surface_circumcenter: the triangle is too large or too flat for doubles");
+  const detail::Vec3<I> ib{I(b.x) - I(a.x), I(b.y) - I(a.y), I(b.z) - I(a.z)};
+  const detail::Vec3<I> ic{I(c.x) - I(a.x), I(c.y) - I(a.y), I(c.z) - I(a.z)};
+  Line<I> l;
+  const detail::Vec3<I> iu = detail::circumcenter_offset(ib, ic, l.den);
+  l.o = {I(a.x) + iu.x, I(a.y) + iu.y, I(a.z) + iu.z};
+  l.n = detail::cross(ib, ic);
   return l;
 }
 
 // The box o + u n over the interval u.
-IntervalBox3 along(const CenterLine& l, const Interval& u) {
-  return {l.io.x + u * l.in.x, l.io.y + u * l.in.y, l.io.z + u * l.in.z};
+template <class I>
+IBox3<I> along(const Line<I>& l, const I& u) {
+  return {l.o.x + u * l.n.x, l.o.y + u * l.n.y, l.o.z + u * l.n.z};
 }
 
-Interval g_of(const ImplicitSurface& s, const CenterLine& l, const Interval& u) { return s.value(along(l, u)); }
-
-Interval dg_of(const ImplicitSurface& s, const CenterLine& l, const Interval& u) {
-  const std::array<Interval, 3> gr = s.gradient(along(l, u));
-  return gr[0] * l.in.x + gr[1] * l.in.y + gr[2] * l.in.z;
+template <class I>
+I g_of(const ImplicitSurface& s, const Line<I>& l, const I& u) {
+  return s.value(along(l, u));
 }
 
-bool contains_zero(const Interval& x) { return !(x.lo() > 0.0 || x.hi() < 0.0); }
-
-bool strictly_inside(const Interval& inner, const Interval& outer) {
-  return outer.lo() < inner.lo() && inner.hi() < outer.hi();
+template <class I>
+I dg_of(const ImplicitSurface& s, const Line<I>& l, const I& u) {
+  const std::array<I, 3> gr = s.gradient(along(l, u));
+  return gr[0] * l.n.x + gr[1] * l.n.y + gr[2] * l.n.z;
 }
 
-// The intersection of two intervals (nullopt: empty).
-std::optional<Interval> meet(const Interval& a, const Interval& b) {
-  const double lo = std::max(a.lo(), b.lo()), hi = std::min(a.hi(), b.hi());
-  if (!(lo <= hi)) return std::nullopt;
-  return Interval(lo, hi);
-}
-
-// One interval Newton step on u (m its midpoint, a double inside it).
-Interval newton_step(const ImplicitSurface& s, const CenterLine& l, const Interval& u) {
-  double m = u.lo() / 2 + u.hi() / 2;
-  if (!(m >= u.lo() && m <= u.hi())) m = u.lo();
-  const Interval d = dg_of(s, l, u);
-  if (contains_zero(d)) return Interval::whole();
-  return Interval(m) - g_of(s, l, Interval(m)) / d;
+// One interval Newton step on u (about a point near its middle); unbounded when the slope's
+// enclosure holds 0.
+template <class I>
+I newton_step(const ImplicitSurface& s, const Line<I>& l, const I& u) {
+  const I m = middle_of(u);
+  const I d = dg_of(s, l, u);
+  if (zero_in(d)) return I::whole();
+  return m - g_of(s, l, m) / d;
 }
 
 enum class Piece { none, one, unknown };
 
 // What interval Newton proves about u: no root, exactly one (its enclosure in `root`), or unknown.
-Piece classify(const ImplicitSurface& s, const CenterLine& l, Interval u, Interval& root) {
-  if (!contains_zero(g_of(s, l, u))) return Piece::none;
+template <class I>
+Piece classify(const ImplicitSurface& s, const Line<I>& l, I u, I& root) {
+  if (!zero_in(g_of(s, l, u))) return Piece::none;
   for (int k = 0; k < 8; ++k) {
-    const Interval n = newton_step(s, l, u);
-    if (n.lo() == -std::numeric_limits<double>::infinity() && n.hi() == std::numeric_limits<double>::infinity())
-      return Piece::unknown;
-    if (strictly_inside(n, u)) {
+    const I n = newton_step(s, l, u);
+    if (unbounded(n)) return Piece::unknown;
+    if (inside(n, u)) {
       // Proven; a few more steps tighten the enclosure (each stays proven: it is inside the last).
       root = n;
       for (int j = 0; j < 4; ++j) {
-        const std::optional<Interval> both = meet(newton_step(s, l, root), root);
-        if (!both || !(both->width() < root.width())) break;
-        root = *both;
+        const I next = newton_step(s, l, root);
+        if (!overlap(next, root)) break;
+        I both = common(next, root);
+        if (!(width_of(both) < width_of(root))) break;
+        root = std::move(both);
       }
       return Piece::one;
     }
-    const std::optional<Interval> both = meet(n, u);
-    if (!both) return Piece::none;
-    if (!(both->width() < u.width())) return Piece::unknown;
-    u = *both;
+    if (!overlap(n, u)) return Piece::none;
+    I both = common(n, u);
+    if (!(width_of(both) < width_of(u))) return Piece::unknown;
+    u = std::move(both);
   }
   return Piece::unknown;
 }
 
+// The roots of g in the range, each in an enclosure that holds exactly one.
+template <class I>
+struct Roots {
+  std::vector<I> found;
+  bool undecided = false;  // a piece was left unknown
+  bool capped = false;     // ... because the piece budget ran out (more precision will not help)
+};
+
+// The pieces of the range: each proven empty, proven to hold one root, or split. `u` is the
+// double Newton point (NaN if none); `min_width` the narrowest piece that is still split.
+template <class I>
+Roots<I> find_roots(const ImplicitSurface& s, const Line<I>& l, const I& range, double u, double min_width,
+                    std::size_t max_pieces) {
+  Roots<I> r;
+  const Interval outer = outward(range);
+  if (std::isfinite(u) && outer.contains(u) && !zero_in(dg_of(s, l, range))) {
+    // Monotone over the whole range: at most one root. Look for it next to Newton's point first.
+    double w = std::max(std::fabs(u) * 0x1p-40, outer.hi() * 0x1p-45);
+    for (int k = 0; k < 12 && r.found.empty(); ++k, w *= 64) {
+      I root;
+      if (classify(s, l, padded(I(u), w, range), root) == Piece::one) r.found.push_back(std::move(root));
+    }
+    if (!r.found.empty()) return r;
+  }
+  std::vector<I> todo;
+  todo.push_back(range);
+  for (std::size_t pieces = 0; !todo.empty() && r.found.size() < 2; ++pieces) {
+    if (pieces > max_pieces) {
+      r.undecided = r.capped = true;
+      break;
+    }
+    const I piece = std::move(todo.back());
+    todo.pop_back();
+    // Each piece is examined widened by 1/64 of its width on both sides (within the range), so
+    // that a root on a split point is inside some piece; a root found twice is merged below.
+    const I wide = padded(piece, width_of(piece) / 64, range);
+    I root;
+    const Piece p = classify(s, l, wide, root);
+    if (p == Piece::none) continue;
+    if (p == Piece::one && !zero_in(dg_of(s, l, wide))) {
+      // An enclosure overlapping one found before holds the same root if g is monotone over both
+      // (then the root is in their common part); otherwise this is left to more precision.
+      bool known = false;
+      for (I& f : r.found)
+        if (overlap(root, f)) {
+          known = true;
+          if (zero_in(dg_of(s, l, hull(root, f))))
+            r.undecided = true;
+          else
+            f = common(f, root);
+        }
+      if (!known) r.found.push_back(std::move(root));
+      continue;
+    }
+    // Unknown (or one root found where others may remain): split, unless too narrow to split.
+    I left, right;
+    if (width_of(piece) <= min_width || !halves(piece, left, right)) {
+      r.undecided = true;
+      continue;
+    }
+    todo.push_back(std::move(right));
+    todo.push_back(std::move(left));
+  }
+  return r;
+}
+
+// Whether the roots decide an answer: two or more found (several), or none left unknown.
+template <class I>
+bool decided(const Roots<I>& r) {
+  return r.found.size() >= 2 || !r.undecided;
+}
+
+// The answer from decided roots: the root nearest the triangle's plane, its box in space, and
+// the point (Newton's when its parameter is in the root's enclosure, else the box's middle).
+template <class I>
+void answer(const Line<I>& l, const Roots<I>& r, double u, const Point3& o, const Vector3& n, SurfaceCenter& out) {
+  if (r.found.empty()) {
+    out.status = CenterStatus::no_root;
+    return;
+  }
+  const I* best = &r.found.front();
+  for (const I& f : r.found)
+    if (nearest(f) < nearest(*best)) best = &f;
+  const IBox3<I> box = along(l, *best);
+  const Interval bx = outward(box.x), by = outward(box.y), bz = outward(box.z);
+  const Interval t = outward(*best);
+  Point3 p = o + u * n;
+  double pt = u;
+  if (!(std::isfinite(u) && t.contains(u) && is_finite(p))) {
+    p = {bx.lo() / 2 + bx.hi() / 2, by.lo() / 2 + by.hi() / 2, bz.lo() / 2 + bz.hi() / 2};
+    pt = t.lo() / 2 + t.hi() / 2;
+  }
+  out.bound = norm_up(bx.max_distance(p.x), by.max_distance(p.y), bz.max_distance(p.z));
+  if (!std::isfinite(out.bound) || !is_finite(p)) {
+    out.bound = std::numeric_limits<double>::infinity();
+    out.status = CenterStatus::uncertain;
+    return;
+  }
+  out.point = p;
+  out.t = pt;
+  out.status = r.found.size() >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
+}
+
+// Collinear vertices, decided exactly: every projection to a coordinate plane is degenerate.
+bool collinear(const Triangle3& t) {
+  const auto projected = [&](double Point3::*u, double Point3::*v) {
+    return orientation(Point2{t.a.*u, t.a.*v}, Point2{t.b.*u, t.b.*v}, Point2{t.c.*u, t.c.*v}) == Sign::zero;
+  };
+  return projected(&Point3::x, &Point3::y) && projected(&Point3::y, &Point3::z) && projected(&Point3::z, &Point3::x);
+}
+
 }  // namespace
+
+BigInterval ImplicitSurface::value(const BigIntervalBox3&) const {
+  throw Error(describe() + ": no MPFR enclosure of the surface is available");
+}
+std::array<BigInterval, 3> ImplicitSurface::gradient(const BigIntervalBox3&) const {
+  throw Error(describe() + ": no MPFR enclosure of the surface's gradient is available");
+}
 
 std::shared_ptr<const ImplicitSurface> sphere_surface(double r, const Point3& center) {
   require(r > 0 && std::isfinite(r) && is_finite(center), "sphere: the radius must be positive and finite");
@@ -258,104 +444,72 @@ const char* to_string(CenterStatus s) noexcept {
 
 SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t, double range_factor) {
   require(range_factor > 0 && std::isfinite(range_factor), "surface_circumcenter: range_factor must be positive");
-  const CenterLine l = center_line(t);
+  require(is_finite(t.a) && is_finite(t.b) && is_finite(t.c), "surface_circumcenter: a vertex is not finite");
+  require(!collinear(t), "surface_circumcenter: the triangle is degenerate (its vertices are collinear)");
   SurfaceCenter out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.point = {nan, nan, nan};
   out.bound = std::numeric_limits<double>::infinity();
-  const double nlen = std::hypot(l.n.x, l.n.y, l.n.z);
-  const double reach = next_up(next_up(range_factor * l.radius) / nlen);
-  require(std::isfinite(reach) && reach > 0, "surface_circumcenter: the triangle is too flat for doubles");
-  const Interval range(-reach, reach);
+
+  // The line in doubles, for Newton's method and the range |u| |n| <= range_factor R.
+  const Point3 &a = t.a, &b = t.b, &c = t.c;
+  const Vec3<double> db{b.x - a.x, b.y - a.y, b.z - a.z}, dc{c.x - a.x, c.y - a.y, c.z - a.z};
+  double den = 0;
+  const Vec3<double> du = detail::circumcenter_offset(db, dc, den);
+  const Point3 o{a.x + du.x, a.y + du.y, a.z + du.z};
+  const Vec3<double> dn = detail::cross(db, dc);
+  const Vector3 n{dn.x, dn.y, dn.z};
+  const double reach = next_up(next_up(range_factor * std::hypot(du.x, du.y, du.z)) / std::hypot(n.x, n.y, n.z));
+  const bool line_ok = std::isfinite(reach) && reach > 0 && is_finite(o);
 
   // Newton in doubles from the triangle's plane.
-  double u = 0.0;
-  for (int k = 0; k < 60; ++k) {
-    const Point3 p = l.o + u * l.n;
-    const Vector3 gr = s.gradient(p);
-    const double d = dot(gr, l.n);
-    const double step = s.value(p) / d;
-    if (!std::isfinite(step)) break;
-    u -= step;
-    ++out.iterations;
-    if (std::fabs(step) <= 0x1p-50 * std::max(std::fabs(u), 0x1p-30 * reach)) break;
+  double u = nan;
+  if (line_ok) {
+    u = 0.0;
+    for (int k = 0; k < 60; ++k) {
+      const Point3 p = o + u * n;
+      const double step = s.value(p) / dot(s.gradient(p), n);
+      if (!std::isfinite(step)) break;
+      u -= step;
+      ++out.iterations;
+      if (std::fabs(step) <= 0x1p-50 * std::max(std::fabs(u), 0x1p-30 * reach)) break;
+    }
   }
 
-  // The roots in range: pieces of the range, each proven empty, proven to hold one root, or split.
-  std::vector<Interval> roots, todo;
-  bool undecided = false;
-  const Interval whole_d = dg_of(s, l, range);
-  if (!contains_zero(whole_d) && std::isfinite(u) && range.contains(u)) {
-    // Monotone over the whole range: at most one root. Look for it next to Newton's point first.
-    Interval root;
-    double w = std::max(std::fabs(u) * 0x1p-40, reach * 0x1p-45);
-    for (int k = 0; k < 12 && roots.empty(); ++k, w *= 64) {
-      const std::optional<Interval> near = meet(Interval(u - w, u + w), range);
-      if (near && classify(s, l, *near, root) == Piece::one) roots.push_back(root);
+  // The proof in double intervals.
+  const Line<Interval> il = enclose_line<Interval>(t);
+  if (line_ok && il.den.sign() == UncertainSign::positive) {
+    const Roots<Interval> r = find_roots(s, il, Interval(-reach, reach), u, reach * 0x1p-40, 4000);
+    if (decided(r)) {
+      answer(il, r, u, o, n, out);
+      return out;
     }
-    if (roots.empty()) todo.push_back(range);
-  } else {
-    todo.push_back(range);
+    // Undecided (the budget of pieces may run out where the enclosures are too wide: every piece
+    // near a root pair a few ulps apart is unknown down to the narrowest split).
   }
-  for (std::size_t pieces = 0; !todo.empty() && roots.size() < 2; ++pieces) {
-    const Interval piece = todo.back();
-    todo.pop_back();
-    if (pieces > 4000) {
-      undecided = true;
-      break;
+  if (!s.has_big_enclosures()) return out;
+
+  // The retry in MPFR intervals at growing precision.
+  for (const int bits : {128, 256, 512, 1024}) {
+    const BigInterval::Precision scope(bits);
+    out.precision = bits;
+    const Line<BigInterval> bl = enclose_line<BigInterval>(t);
+    if (bl.den.sign() != UncertainSign::positive) continue;
+    double big_reach = reach;
+    if (!line_ok) {  // the range from the enclosures: range_factor R / |n|
+      const BigInterval r2 = square(bl.o.x - BigInterval(a.x)) + square(bl.o.y - BigInterval(a.y)) +
+                             square(bl.o.z - BigInterval(a.z));
+      const BigInterval n2 = square(bl.n.x) + square(bl.n.y) + square(bl.n.z);
+      big_reach = next_up(range_factor * next_up(sqrt(r2 / n2).hi_up()));
+      if (!(std::isfinite(big_reach) && big_reach > 0)) continue;
     }
-    // Each piece is examined widened by 1/64 of its width on both sides (within the range), so
-    // that a root on a split point is inside some piece; a root found twice is merged below.
-    const double pad = piece.width() / 64;
-    const Interval wide(std::max(range.lo(), piece.lo() - pad), std::min(range.hi(), piece.hi() + pad));
-    Interval root;
-    const Piece p = classify(s, l, wide, root);
-    if (p == Piece::none) continue;
-    if (p == Piece::one && !contains_zero(dg_of(s, l, wide))) {
-      // The same root found from a neighbouring piece has an overlapping enclosure (and two
-      // different roots cannot: each enclosure holds exactly one root of the monotone piece).
-      bool known = false;
-      for (Interval& r : roots)
-        if (root.lo() <= r.hi() && r.lo() <= root.hi()) {
-          r = Interval(std::max(r.lo(), root.lo()), std::min(r.hi(), root.hi()));  // both hold it
-          known = true;
-        }
-      if (!known) roots.push_back(root);
-      continue;
+    const Roots<BigInterval> r = find_roots(s, bl, BigInterval(-big_reach, big_reach), line_ok ? u : nan,
+                                            std::ldexp(big_reach, 13 - bits), 1000);
+    if (decided(r)) {
+      answer(bl, r, line_ok ? u : nan, o, n, out);
+      return out;
     }
-    // Unknown (or one root found where others may remain): split, unless too narrow to split.
-    const double mid = piece.lo() / 2 + piece.hi() / 2;
-    if (!(mid > piece.lo() && mid < piece.hi()) || piece.width() <= reach * 0x1p-40) {
-      undecided = true;
-      continue;
-    }
-    todo.push_back(Interval(mid, piece.hi()));
-    todo.push_back(Interval(piece.lo(), mid));
-  }
-  const std::vector<Interval>& distinct = roots;
-  if (distinct.empty()) {
-    out.status = undecided ? CenterStatus::uncertain : CenterStatus::no_root;
-    return out;
-  }
-  if (undecided && distinct.size() < 2) {
-    out.status = CenterStatus::uncertain;
-    return out;
-  }
-  // The root nearest the triangle's plane.
-  const Interval* best = &distinct.front();
-  for (const Interval& r : distinct)
-    if (std::min(std::fabs(r.lo()), std::fabs(r.hi())) < std::min(std::fabs(best->lo()), std::fabs(best->hi()))) best = &r;
-  double m = best->lo() / 2 + best->hi() / 2;
-  if (range.contains(u) && best->contains(u)) m = u;  // Newton's point, when it is in the proof's interval
-  out.t = m;
-  out.point = l.o + m * l.n;
-  const IntervalBox3 box = along(l, *best);
-  out.bound = norm_up(box.x.max_distance(out.point.x), box.y.max_distance(out.point.y), box.z.max_distance(out.point.z));
-  out.status = distinct.size() >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
-  if (!std::isfinite(out.bound) || !is_finite(out.point)) {
-    out.status = CenterStatus::uncertain;
-    out.point = {nan, nan, nan};
-    out.bound = std::numeric_limits<double>::infinity();
+    if (r.capped) break;  // at this precision the pieces are many for another reason than width
   }
   return out;
 }

@@ -311,12 +311,16 @@ Triangle3 circle_at(double x0) {
 BOOST_AUTO_TEST_CASE(tangent_line_and_close_roots_are_never_certified_wrongly) {
   const auto s = sphere_surface(1.0);
   const Big w[3] = {1, 1, 1}, c[3] = {0, 0, 0};
-  for (const double x0 : {1.0, 1 - 1e-12, 1 - 1e-9, 1 + 1e-12, 1 - 1e-6}) {
+  int decided_beyond_doubles = 0;
+  for (const double x0 : {1.0, 1 - 1e-12, 1 - 1e-9, 1 + 1e-12, 1 - 1e-6, 1 - 0x1p-52, 1 - 0x1p-50, 1 - 0x1p-46,
+                          1 + 0x1p-52, 1 + 0x1p-50}) {
     const Triangle3 t = circle_at(x0);
     const SurfaceCenter got = surface_circumcenter(*s, t);
     const BigLine line = big_line(t);
     const std::vector<Big> roots = quadric_roots(line, w, c, Big(1));
-    BOOST_TEST_MESSAGE("circle at x0 = 1 - " << 1 - x0 << ": " << to_string(got.status) << ", " << roots.size() << " roots");
+    BOOST_TEST_MESSAGE("circle at x0 = 1 - " << 1 - x0 << ": " << to_string(got.status) << " at " << got.precision
+                                              << " bits, " << roots.size() << " roots");
+    if (got.status != CenterStatus::uncertain && got.precision > 53) ++decided_beyond_doubles;
     if (got.status == CenterStatus::certified || got.status == CenterStatus::several_roots) {
       BOOST_TEST_REQUIRE(roots.size() == 2u);
       const double d = std::min(distance_to(got.point, line, roots[0]), distance_to(got.point, line, roots[1]));
@@ -325,6 +329,13 @@ BOOST_AUTO_TEST_CASE(tangent_line_and_close_roots_are_never_certified_wrongly) {
     }
     if (got.status == CenterStatus::no_root) BOOST_TEST(roots.empty());
   }
+  // Some of the roots a few ulps apart are decided only by the MPFR retry.
+  BOOST_TEST(decided_beyond_doubles > 0);
+  // Exactly tangent: the circle through these points has its center exactly at (1, 0, 0), and its
+  // line of centers touches the sphere there (a double root). No precision decides it.
+  const SurfaceCenter tangent = surface_circumcenter(*s, {{1.5, 0, 0}, {1, 0.5, 0}, {0.5, 0, 0}});
+  BOOST_TEST((tangent.status == CenterStatus::uncertain));
+  BOOST_TEST(tangent.precision > 53);  // (where the retry stopped: its piece budget ran out)
   // Well apart (x0 = 0.999: roots at +-0.0447): two roots in range, proven.
   const SurfaceCenter two = surface_circumcenter(*s, circle_at(0.999));
   BOOST_TEST((two.status == CenterStatus::several_roots));
@@ -348,6 +359,45 @@ BOOST_AUTO_TEST_CASE(large_triangles_and_triangles_off_the_surface) {
   BOOST_TEST(std::fabs(std::hypot(c.point.x, c.point.y, c.point.z) - 1) < 1e-14);
   BOOST_TEST(c.bound < 1e-14);
   BOOST_TEST(c.precision == 53);
+}
+
+// Nearly collinear vertices: the cross product cancels, double intervals cannot prove that 2 |n|^2
+// is positive, and the MPFR retry certifies the center (the plane z = 1/4 as an expression: the
+// center is o moved to z = 1/4, o about 1e15 away).
+BOOST_AUTO_TEST_CASE(flat_triangles_are_decided_in_mpfr) {
+  const auto s = expression_surface("z - 0.25");
+  Rng rng(77);
+  int beyond = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Point3 b{rng.unit(), rng.unit(), 0.2};
+    Point3 c{2 * b.x, 2 * b.y, 0.2};
+    c.x = rng.unit() < 0.5 ? std::nextafter(c.x, 10.0) : std::nextafter(c.x, -10.0);
+    const Triangle3 t{{0, 0, 0.2}, b, c};
+    const SurfaceCenter got = surface_circumcenter(*s, t, 4.0);
+    if (got.status == CenterStatus::uncertain) continue;
+    BOOST_TEST_REQUIRE((got.status == CenterStatus::certified));
+    if (got.precision > 53) ++beyond;
+    // The true center: o (exact) with z = 1/4.
+    const BigLine line = big_line(t);
+    const Big root = (Big(0.25) - line.o.z) / line.n.z;
+    const double d = distance_to(got.point, line, root);
+    BOOST_TEST(d <= got.bound, "flat triangle " << i << ": " << d << " beyond " << got.bound);
+  }
+  BOOST_TEST_MESSAGE(beyond << " of 200 flat triangles certified only in MPFR");
+  BOOST_TEST(beyond > 100);
+  // Without MPFR enclosures (user callables), the same triangles are uncertain, not guessed.
+  ImplicitCallables f;
+  f.value = [](const Point3& p) { return p.z - 0.25; };
+  f.gradient = [](const Point3&) { return Vector3{0, 0, 1}; };
+  f.value_box = [](const IntervalBox3& b) { return b.z - 0.25; };
+  f.gradient_box = [](const IntervalBox3&) { return std::array<Interval, 3>{0.0, 0.0, 1.0}; };
+  const auto plain = implicit_surface(f);
+  const Triangle3 t{{0, 0, 0.2}, {1.0 / 3, 1.0 / 7, 0.2}, {std::nextafter(2.0 / 3, 1.0), 2.0 / 7, 0.2}};
+  const SurfaceCenter both = surface_circumcenter(*s, t, 4.0);
+  const SurfaceCenter only_doubles = surface_circumcenter(*plain, t, 4.0);
+  BOOST_TEST((both.status == CenterStatus::certified));
+  BOOST_TEST(both.precision > 53);
+  BOOST_TEST((only_doubles.status == CenterStatus::uncertain));
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_throws) {
@@ -482,6 +532,136 @@ BOOST_AUTO_TEST_CASE(values_gradients_and_enclosures) {
     BOOST_TEST(bad_value == 0u, c.text);
     BOOST_TEST(bad_gradient == 0u, c.text);
   }
+}
+
+Big big_from(mpfr_srcptr x) {
+  Big r;
+  mpfr_set(r.backend().data(), x, MPFR_RNDN);  // exact: Big has more bits than any bound here
+  return r;
+}
+
+// The MPFR evaluation (the precision retry's) at 128 bits: enclosures of the value over boxes
+// contain the oracle's values at sample points, and at a point they are as narrow as 128 bits
+// allow (relative width under 2^-100), for the value and the gradient.
+BOOST_AUTO_TEST_CASE(mpfr_enclosures_contain_the_value_and_are_tight) {
+  Rng rng(22);
+  const BigInterval::Precision bits(128);
+  for (const ExpressionCase& c : expression_cases()) {
+    const Expression f = Expression::parse(c.text);
+    std::size_t outside = 0, wide = 0;
+    for (int k = 0; k < 200; ++k) {
+      const double span = c.hi - c.lo, w = span * std::pow(10.0, -1 - 11 * rng.unit());
+      double lo[3], hi[3];
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = c.lo + (span - w) * rng.unit();
+        hi[i] = lo[i] + w;
+      }
+      const BigIntervalBox3 box{BigInterval(lo[0], hi[0]), BigInterval(lo[1], hi[1]), BigInterval(lo[2], hi[2])};
+      const BigInterval value = f.value(box);
+      const Point3 p{lo[0] + (hi[0] - lo[0]) * rng.unit(), lo[1] + (hi[1] - lo[1]) * rng.unit(),
+                     lo[2] + (hi[2] - lo[2]) * rng.unit()};
+      const Big X = big_of(p.x), Y = big_of(p.y), Z = big_of(p.z);
+      const Big exact = c.f(X, Y, Z);
+      if (!(big_from(value.lo()) <= exact && exact <= big_from(value.hi()))) ++outside;
+      // At the point itself.
+      const BigIntervalBox3 at{BigInterval(p.x), BigInterval(p.y), BigInterval(p.z)};
+      const BigInterval v = f.value(at);
+      if (!(big_from(v.lo()) <= exact && exact <= big_from(v.hi()))) ++outside;
+      if (!(big_from(v.hi()) - big_from(v.lo()) <= Big(0x1p-100) * (1 + abs(exact)))) ++wide;
+      const std::array<BigInterval, 3> g = f.gradient(at);
+      const Big h("1e-40");
+      const Big partial[3] = {(c.f(X + h, Y, Z) - c.f(X - h, Y, Z)) / (2 * h),
+                              (c.f(X, Y + h, Z) - c.f(X, Y - h, Z)) / (2 * h),
+                              (c.f(X, Y, Z + h) - c.f(X, Y, Z - h)) / (2 * h)};
+      for (std::size_t i = 0; i < 3; ++i) {
+        const Big slack = Big(1e-30) * (1 + abs(partial[i]));
+        if (!(big_from(g[i].lo()) <= partial[i] + slack && partial[i] - slack <= big_from(g[i].hi()))) ++outside;
+        if (!(big_from(g[i].hi()) - big_from(g[i].lo()) <= Big(0x1p-90) * (1 + abs(partial[i])))) ++wide;
+      }
+    }
+    BOOST_TEST(outside == 0u, c.text << ": " << outside << " values outside their MPFR enclosures");
+    BOOST_TEST(wide == 0u, c.text << ": " << wide << " MPFR enclosures wider than 128 bits allow");
+  }
+}
+
+// Each operation of BigInterval on its own, at 128 bits: the enclosure of a random point (and of
+// random intervals, sampled) holds the oracle's value; a single rounding in the wrong direction
+// fails this on about half the points.
+BOOST_AUTO_TEST_CASE(mpfr_interval_operations_contain_the_exact_result) {
+  using boost::multiprecision::abs;
+  Rng rng(23);
+  const BigInterval::Precision bits(128);
+  using Unary = std::pair<std::function<BigInterval(const BigInterval&)>, std::function<Big(const Big&)>>;
+  const std::vector<std::pair<const char*, Unary>> unary = {
+      {"sqrt", {[](const BigInterval& a) { return sqrt(a); }, [](const Big& a) -> Big { return sqrt(a); }}},
+      {"exp", {[](const BigInterval& a) { return exp(a); }, [](const Big& a) -> Big { return exp(a); }}},
+      {"log", {[](const BigInterval& a) { return log(a); }, [](const Big& a) -> Big { return log(a); }}},
+      {"sin", {[](const BigInterval& a) { return sin(a); }, [](const Big& a) -> Big { return sin(a); }}},
+      {"cos", {[](const BigInterval& a) { return cos(a); }, [](const Big& a) -> Big { return cos(a); }}},
+      {"tan", {[](const BigInterval& a) { return tan(a); }, [](const Big& a) -> Big { return tan(a); }}},
+      {"square", {[](const BigInterval& a) { return square(a); }, [](const Big& a) -> Big { return a * a; }}},
+      {"ipow5", {[](const BigInterval& a) { return ipow(a, 5); }, [](const Big& a) -> Big { return a * a * a * a * a; }}},
+      {"ipow-3", {[](const BigInterval& a) { return ipow(a, -3); }, [](const Big& a) -> Big { return 1 / (a * a * a); }}},
+      {"pi*", {[](const BigInterval& a) { return BigInterval::pi() * a; },
+               [](const Big& a) -> Big { return boost::math::constants::pi<Big>() * a; }}},
+      {"e*", {[](const BigInterval& a) { return BigInterval::e() * a; },
+              [](const Big& a) -> Big { return boost::math::constants::e<Big>() * a; }}},
+  };
+  using Binary = std::pair<std::function<BigInterval(const BigInterval&, const BigInterval&)>,
+                           std::function<Big(const Big&, const Big&)>>;
+  const std::vector<std::pair<const char*, Binary>> binary = {
+      {"+", {[](const BigInterval& a, const BigInterval& b) { return a + b; }, [](const Big& a, const Big& b) -> Big { return a + b; }}},
+      {"-", {[](const BigInterval& a, const BigInterval& b) { return a - b; }, [](const Big& a, const Big& b) -> Big { return a - b; }}},
+      {"*", {[](const BigInterval& a, const BigInterval& b) { return a * b; }, [](const Big& a, const Big& b) -> Big { return a * b; }}},
+      {"/", {[](const BigInterval& a, const BigInterval& b) { return a / b; }, [](const Big& a, const Big& b) -> Big { return a / b; }}},
+  };
+  // Random doubles with full mantissas (1/3-like), then the operands: sums of two, so that they
+  // have more than 53 bits.
+  const auto draw = [&](double lo, double hi) { return lo + (hi - lo) * rng.unit(); };
+  std::size_t outside = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double x1 = draw(0.05, 6.0), x2 = draw(-1, 1) * 0x1p-60, y1 = draw(-3.0, 3.0), y2 = draw(-1, 1) * 0x1p-60;
+    const BigInterval X = BigInterval(x1) + BigInterval(x2), Y = BigInterval(y1) + BigInterval(y2);
+    const Big bx = Big(x1) + Big(x2), by = Big(y1) + Big(y2);
+    for (const auto& [name, f] : unary) {
+      const BigInterval r = f.first(X);
+      const Big exact = f.second(bx);
+      if (!(big_from(r.lo()) <= exact && exact <= big_from(r.hi()))) {
+        if (++outside <= 5) BOOST_ERROR(name << "(" << x1 << " + " << x2 << ") outside its enclosure");
+      }
+      // An interval around the point: the value at a sample inside.
+      const double w = draw(0, 0.5);
+      const BigInterval wide = X + BigInterval(-w, w);
+      const double inside = draw(-w, w);
+      const Big at = f.second(bx + Big(inside));
+      const BigInterval rw = f.first(wide);
+      if (isnan(at)) continue;  // (sqrt or log of a negative sample)
+      if (!(big_from(rw.lo()) <= at && at <= big_from(rw.hi()))) {
+        if (++outside <= 5) BOOST_ERROR(name << " over an interval: a value outside the enclosure");
+      }
+    }
+    for (const auto& [name, f] : binary) {
+      const BigInterval r = f.first(X, Y);
+      const Big exact = f.second(bx, by);
+      if (!(big_from(r.lo()) <= exact && exact <= big_from(r.hi()))) {
+        if (++outside <= 5) BOOST_ERROR(x1 << " " << name << " " << y1 << " outside its enclosure");
+      }
+    }
+  }
+  BOOST_TEST(outside == 0u);
+  // Undefined: the whole line.
+  BOOST_TEST((sqrt(BigInterval(-2.0, -1.0)).is_whole()));
+  BOOST_TEST((log(BigInterval(-1.0, 1.0)).is_whole()));
+  BOOST_TEST(((BigInterval(1.0) / BigInterval(-1.0, 1.0)).is_whole()));
+  BOOST_TEST((tan(BigInterval(1.5, 1.6)).is_whole()));
+  BOOST_TEST((BigInterval(std::nan("")).is_whole()));
+  // sin over a peak reaches 1; the precision guard restores the previous precision.
+  BOOST_TEST(sin(BigInterval(1.5, 1.6)).hi_up() == 1.0);
+  {
+    const BigInterval::Precision more(300);
+    BOOST_TEST(BigInterval::precision() == 300);
+  }
+  BOOST_TEST(BigInterval::precision() == 128);
 }
 
 BOOST_AUTO_TEST_CASE(undefined_parts_give_the_whole_line) {

@@ -1,9 +1,10 @@
-// The kernel's formulas written once over double, Interval and Rational (constructions.cpp and
+// The kernel's formulas written once over double, Interval, BigInterval and Rational (constructions.cpp and
 // surface.cpp evaluate them in each).
 #pragma once
 
 #include <cmath>
 
+#include <gq/kernel/big_interval.hpp>
 #include <gq/kernel/interval.hpp>
 #include <gq/kernel/number_types.hpp>
 
@@ -12,6 +13,7 @@ namespace gq::detail {
 inline double sq(double x) noexcept { return x * x; }
 inline Interval sq(const Interval& x) noexcept { return square(x); }
 inline Rational sq(const Rational& x) { return Rational(x * x); }
+inline BigInterval sq(const BigInterval& x) { return square(x); }
 
 template <class T>
 struct Vec2 {

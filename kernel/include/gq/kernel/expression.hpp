@@ -51,6 +51,10 @@ class Expression {
   /// Enclosures over a box: every value of the function (of its gradient) at a point of the box.
   Interval value(const IntervalBox3& b) const;
   std::array<Interval, 3> gradient(const IntervalBox3& b) const;
+  /// The same in MPFR intervals at the working precision (BigInterval::Precision); here sqrt, exp,
+  /// log, sin, cos and tan are MPFR's, correctly rounded, so no libm assumption is involved.
+  BigInterval value(const BigIntervalBox3& b) const;
+  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const;
 
   /// The text it was parsed from.
   const std::string& text() const noexcept { return text_; }

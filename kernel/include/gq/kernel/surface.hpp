@@ -8,12 +8,10 @@
 // arithmetic (<gq/kernel/interval.hpp>), with o and n themselves enclosed in intervals, so the
 // bound it returns holds for the exact center of the exact input points.
 //
-// This is the first part of the curved-surface kernel: implicit surfaces (sphere, ellipsoid,
-// torus, any user surface that can be evaluated in doubles and intervals, and expressions:
-// <gq/kernel/expression.hpp>) and their circumcenter. Not yet here: parametric patches (and
-// Krawczyk's operator for them),
-// boundary curves and their equidistant point, the surface in-circle test, and the MPFR retry
-// when double intervals cannot prove an answer (status `uncertain` until then).
+// When double intervals are too wide to decide (a very flat triangle, two roots a few ulps apart),
+// the proof is repeated in MPFR intervals (<gq/kernel/big_interval.hpp>) at 128, 256, 512 and 1024
+// bits, for surfaces that provide MPFR enclosures (the built-in ones and expressions do); only
+// then is the answer `uncertain`.
 #pragma once
 
 #include <array>
@@ -21,15 +19,19 @@
 #include <memory>
 #include <string>
 
+#include <gq/kernel/big_interval.hpp>
 #include <gq/kernel/geometry.hpp>
 #include <gq/kernel/interval.hpp>
 
 namespace gq {
 
 /// A box of space: the three coordinates as intervals.
-struct IntervalBox3 {
-  Interval x, y, z;
+template <class I>
+struct IBox3 {
+  I x, y, z;
 };
+using IntervalBox3 = IBox3<Interval>;
+using BigIntervalBox3 = IBox3<BigInterval>;
 
 /// An implicit surface F(p) = 0 (F smooth near the surface, its gradient non-zero on it),
 /// evaluable in doubles and over boxes in intervals. The interval versions must enclose every
@@ -43,6 +45,13 @@ class ImplicitSurface {
   virtual std::array<Interval, 3> gradient(const IntervalBox3& b) const = 0;
   /// What the surface is, for messages: "sphere(1)".
   virtual std::string describe() const = 0;
+  /// Whether the MPFR enclosures below are available (the default: no, and the solvers then stop
+  /// at double intervals).
+  virtual bool has_big_enclosures() const { return false; }
+  /// Enclosures in MPFR intervals at the working precision (BigInterval::Precision). The
+  /// defaults throw gq::Error; override them together with has_big_enclosures().
+  virtual BigInterval value(const BigIntervalBox3& b) const;
+  virtual std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const;
 };
 
 /// The sphere |p - center| = r: F = |p - center|^2 - r^2. Throws gq::Error unless r > 0 and
@@ -60,6 +69,9 @@ struct ImplicitCallables {
   std::function<Vector3(const Point3&)> gradient;
   std::function<Interval(const IntervalBox3&)> value_box;
   std::function<std::array<Interval, 3>(const IntervalBox3&)> gradient_box;
+  /// Optional: the same enclosures in MPFR intervals, for the precision retry.
+  std::function<BigInterval(const BigIntervalBox3&)> value_big;
+  std::function<std::array<BigInterval, 3>(const BigIntervalBox3&)> gradient_big;
   std::string name = "implicit";
 };
 std::shared_ptr<const ImplicitSurface> implicit_surface(ImplicitCallables f);
@@ -69,7 +81,8 @@ enum class CenterStatus {
   certified,      ///< exactly one root in range, and the exact center lies within `bound` of `point`
   no_root,        ///< proven: the line of centers does not meet the surface within range
   several_roots,  ///< proven: at least two roots in range (`point`, `bound` are for the nearest)
-  uncertain,      ///< double intervals could not decide (tangent line, roots too close)
+  uncertain,      ///< not decided at 1024 bits (a tangent line, a double root), or at double
+                  ///< precision for a surface without MPFR enclosures
 };
 
 /// The surface circumcenter of a triangle, with what proves it.
@@ -78,13 +91,15 @@ struct SurfaceCenter {
   double bound = 0.0;   ///< proven distance from point to the exact center (infinite unless certified or several_roots)
   CenterStatus status = CenterStatus::uncertain;
   int iterations = 0;   ///< Newton steps in doubles
-  int precision = 53;   ///< the bits of the arithmetic that proved it (53: double intervals)
+  int precision = 53;   ///< the bits of the interval arithmetic that decided it (53: doubles; the
+                        ///< MPFR retry: 128 to 1024; uncertain: the last precision tried)
   double t = 0.0;       ///< the line parameter of the center: point = o + t n (n unnormalized)
 };
 
 /// The surface circumcenter of t on s: the root of g(u) = F(o + u n) nearest the triangle among
 /// those with |u| |n| <= range_factor R (R the circumradius of t in space), with a proven bound.
-/// Throws gq::Error if t is degenerate (collinear vertices) or not finite, or range_factor <= 0.
+/// Throws gq::Error if t is degenerate (collinear vertices, decided exactly) or not finite, or
+/// range_factor <= 0.
 SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t, double range_factor = 1.0);
 
 /// "certified", "no root in range", "several roots in range", "uncertain".
