@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
       return run_predicates(std::string(args[1]));
     }
     if (args[0] == "circumcenter") return gq::tools::run_circumcenter({args.begin() + 1, args.end()});
+    if (args[0] == "incircle") return gq::tools::run_incircle({args.begin() + 1, args.end()});
     if (gq::tools::is_triangulate_command(args)) return gq::tools::run_triangulate(args);
     std::cerr << "gqmesh: unknown command or option '" << args[0] << "' (see gqmesh --help)\n";
     return exit_usage;

@@ -110,6 +110,33 @@ int run_circumcenter(const std::vector<std::string_view>& args) {
   return 0;
 }
 
+int run_incircle(const std::vector<std::string_view>& args) {
+  if (args.size() != 13) {
+    std::cerr << "gqmesh: 'incircle' takes a SPEC and twelve numbers: SPEC ax ay az bx by bz cx cy cz dx dy dz "
+                 "(see gqmesh --help)\n";
+    return 2;
+  }
+  const auto surface = parse_surface_spec(std::string(args[0]));
+  double c[12];
+  for (std::size_t i = 0; i < 12; ++i)
+    c[i] = parse_number(std::string(args[1 + i]), "incircle: coordinate " + std::to_string(i + 1));
+  const SurfaceInCircle r =
+      surface_incircle(*surface, {c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {c[6], c[7], c[8]}, {c[9], c[10], c[11]});
+  const char* how = "no_center";
+  switch (r.how) {
+    case InCircleHow::doubles: how = "doubles"; break;
+    case InCircleHow::mpfr: how = "mpfr"; break;
+    case InCircleHow::tie: how = "tie"; break;
+    case InCircleHow::no_center: how = "no_center"; break;
+  }
+  const char* word = r.sign == Sign::positive ? "inside" : r.sign == Sign::negative ? "outside" : "undecided";
+  if (r.how == InCircleHow::tie) word = "on";
+  std::printf("%+d %s %s %d", to_int(r.sign), word, how, r.precision);
+  if (r.how == InCircleHow::no_center) std::printf(" %s", status_word(r.center.status));
+  std::printf("\n");
+  return 0;
+}
+
 std::string surface_help() {
   return "  gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz\n"
          "      the surface circumcenter of the triangle a b c on SPEC (sphere(r), ellipsoid(a,b,c),\n"
@@ -117,7 +144,13 @@ std::string surface_help() {
          "      + - * / ^ sqrt sin cos exp log abs pi e): where the line of sphere centers meets the\n"
          "      surface, found by Newton's method\n"
          "      and proven by interval Newton. Prints 'x y z bound status' (17 digits): bound is a proven\n"
-         "      distance to the exact center; status certified, no_root, several_roots or uncertain.\n";
+         "      distance to the exact center; status certified, no_root, several_roots or uncertain.\n"
+         "  gqmesh incircle SPEC ax ay az bx by bz cx cy cz dx dy dz\n"
+         "      is d inside the surface circumcircle of a b c on SPEC (nearer their certified surface\n"
+         "      circumcenter than a)? Prints 'SIGN WORD HOW BITS': +1 inside, -1 outside, 0 on (a tie that\n"
+         "      1024 bits cannot decide; the flip rule reads it as not inside) or 0 undecided (no\n"
+         "      certified center: then the center's status follows); HOW doubles, mpfr, tie or\n"
+         "      no_center; BITS the precision that decided it.\n";
 }
 
 }  // namespace gq::tools

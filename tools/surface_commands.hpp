@@ -1,4 +1,5 @@
-// The curved-surface commands of the CLI: `gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz`.
+// The curved-surface commands of the CLI: `gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz` and
+// `gqmesh incircle SPEC ax ay az bx by bz cx cy cz dx dy dz`.
 #pragma once
 
 #include <memory>
@@ -17,6 +18,10 @@ std::shared_ptr<const ImplicitSurface> parse_surface_spec(const std::string& spe
 /// `gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz` (args after the command word): prints
 /// `x y z bound status` with 17 significant digits. Returns the exit status (2: bad usage).
 int run_circumcenter(const std::vector<std::string_view>& args);
+
+/// `gqmesh incircle SPEC ax ay az bx by bz cx cy cz dx dy dz`: prints `SIGN WORD HOW BITS` (see
+/// surface_help()). Returns the exit status (2: bad usage).
+int run_incircle(const std::vector<std::string_view>& args);
 
 /// The help lines of the surface commands.
 std::string surface_help();

@@ -442,46 +442,85 @@ const char* to_string(CenterStatus s) noexcept {
   return "?";
 }
 
-SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t, double range_factor) {
+namespace {
+
+// The line in doubles (for Newton's method and the range |u| |n| <= range_factor R) and Newton's
+// point on it.
+struct Start {
+  Point3 o{};
+  Vector3 n{};
+  double reach = 0.0;  // the range of u
+  bool line_ok = false;
+  double u = std::numeric_limits<double>::quiet_NaN();  // Newton's point (NaN: none)
+  int iterations = 0;
+};
+
+Start start(const ImplicitSurface& s, const Triangle3& t, double range_factor) {
   require(range_factor > 0 && std::isfinite(range_factor), "surface_circumcenter: range_factor must be positive");
   require(is_finite(t.a) && is_finite(t.b) && is_finite(t.c), "surface_circumcenter: a vertex is not finite");
   require(!collinear(t), "surface_circumcenter: the triangle is degenerate (its vertices are collinear)");
-  SurfaceCenter out;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  out.point = {nan, nan, nan};
-  out.bound = std::numeric_limits<double>::infinity();
-
-  // The line in doubles, for Newton's method and the range |u| |n| <= range_factor R.
+  Start st;
   const Point3 &a = t.a, &b = t.b, &c = t.c;
   const Vec3<double> db{b.x - a.x, b.y - a.y, b.z - a.z}, dc{c.x - a.x, c.y - a.y, c.z - a.z};
   double den = 0;
   const Vec3<double> du = detail::circumcenter_offset(db, dc, den);
-  const Point3 o{a.x + du.x, a.y + du.y, a.z + du.z};
+  st.o = {a.x + du.x, a.y + du.y, a.z + du.z};
   const Vec3<double> dn = detail::cross(db, dc);
-  const Vector3 n{dn.x, dn.y, dn.z};
-  const double reach = next_up(next_up(range_factor * std::hypot(du.x, du.y, du.z)) / std::hypot(n.x, n.y, n.z));
-  const bool line_ok = std::isfinite(reach) && reach > 0 && is_finite(o);
-
+  st.n = {dn.x, dn.y, dn.z};
+  st.reach = next_up(next_up(range_factor * std::hypot(du.x, du.y, du.z)) / std::hypot(st.n.x, st.n.y, st.n.z));
+  st.line_ok = std::isfinite(st.reach) && st.reach > 0 && is_finite(st.o);
+  if (!st.line_ok) return st;
   // Newton in doubles from the triangle's plane.
-  double u = nan;
-  if (line_ok) {
-    u = 0.0;
-    for (int k = 0; k < 60; ++k) {
-      const Point3 p = o + u * n;
-      const double step = s.value(p) / dot(s.gradient(p), n);
-      if (!std::isfinite(step)) break;
-      u -= step;
-      ++out.iterations;
-      if (std::fabs(step) <= 0x1p-50 * std::max(std::fabs(u), 0x1p-30 * reach)) break;
-    }
+  double u = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    const Point3 p = st.o + u * st.n;
+    const double step = s.value(p) / dot(s.gradient(p), st.n);
+    if (!std::isfinite(step)) break;
+    u -= step;
+    ++st.iterations;
+    if (std::fabs(step) <= 0x1p-50 * std::max(std::fabs(u), 0x1p-30 * st.reach)) break;
   }
+  st.u = u;
+  return st;
+}
+
+// The proof in MPFR intervals at the working precision. False when the line's enclosure or the
+// range cannot be formed at this precision.
+bool big_roots(const ImplicitSurface& s, const Triangle3& t, double range_factor, const Start& st,
+               Line<BigInterval>& bl, Roots<BigInterval>& r) {
+  bl = enclose_line<BigInterval>(t);
+  if (bl.den.sign() != UncertainSign::positive) return false;
+  double reach = st.reach;
+  if (!st.line_ok) {  // the range from the enclosures: range_factor R / |n|
+    const BigInterval r2 = square(bl.o.x - BigInterval(t.a.x)) + square(bl.o.y - BigInterval(t.a.y)) +
+                           square(bl.o.z - BigInterval(t.a.z));
+    const BigInterval n2 = square(bl.n.x) + square(bl.n.y) + square(bl.n.z);
+    reach = next_up(range_factor * next_up(sqrt(r2 / n2).hi_up()));
+    if (!(std::isfinite(reach) && reach > 0)) return false;
+  }
+  r = find_roots(s, bl, BigInterval(-reach, reach), st.line_ok ? st.u : std::numeric_limits<double>::quiet_NaN(),
+                 std::ldexp(reach, 13 - BigInterval::precision()), 1000);
+  return true;
+}
+
+constexpr int retry_bits[] = {128, 256, 512, 1024};
+
+}  // namespace
+
+SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t, double range_factor) {
+  const Start st = start(s, t, range_factor);
+  SurfaceCenter out;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.point = {nan, nan, nan};
+  out.bound = std::numeric_limits<double>::infinity();
+  out.iterations = st.iterations;
 
   // The proof in double intervals.
   const Line<Interval> il = enclose_line<Interval>(t);
-  if (line_ok && il.den.sign() == UncertainSign::positive) {
-    const Roots<Interval> r = find_roots(s, il, Interval(-reach, reach), u, reach * 0x1p-40, 4000);
+  if (st.line_ok && il.den.sign() == UncertainSign::positive) {
+    const Roots<Interval> r = find_roots(s, il, Interval(-st.reach, st.reach), st.u, st.reach * 0x1p-40, 4000);
     if (decided(r)) {
-      answer(il, r, u, o, n, out);
+      answer(il, r, st.u, st.o, st.n, out);
       return out;
     }
     // Undecided (the budget of pieces may run out where the enclosures are too wide: every piece
@@ -490,27 +529,91 @@ SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t,
   if (!s.has_big_enclosures()) return out;
 
   // The retry in MPFR intervals at growing precision.
-  for (const int bits : {128, 256, 512, 1024}) {
+  for (const int bits : retry_bits) {
     const BigInterval::Precision scope(bits);
     out.precision = bits;
-    const Line<BigInterval> bl = enclose_line<BigInterval>(t);
-    if (bl.den.sign() != UncertainSign::positive) continue;
-    double big_reach = reach;
-    if (!line_ok) {  // the range from the enclosures: range_factor R / |n|
-      const BigInterval r2 = square(bl.o.x - BigInterval(a.x)) + square(bl.o.y - BigInterval(a.y)) +
-                             square(bl.o.z - BigInterval(a.z));
-      const BigInterval n2 = square(bl.n.x) + square(bl.n.y) + square(bl.n.z);
-      big_reach = next_up(range_factor * next_up(sqrt(r2 / n2).hi_up()));
-      if (!(std::isfinite(big_reach) && big_reach > 0)) continue;
-    }
-    const Roots<BigInterval> r = find_roots(s, bl, BigInterval(-big_reach, big_reach), line_ok ? u : nan,
-                                            std::ldexp(big_reach, 13 - bits), 1000);
+    Line<BigInterval> bl;
+    Roots<BigInterval> r;
+    if (!big_roots(s, t, range_factor, st, bl, r)) continue;
     if (decided(r)) {
-      answer(bl, r, line_ok ? u : nan, o, n, out);
+      answer(bl, r, st.line_ok ? st.u : nan, st.o, st.n, out);
       return out;
     }
     if (r.capped) break;  // at this precision the pieces are many for another reason than width
   }
+  return out;
+}
+
+const char* to_string(InCircleHow h) noexcept {
+  switch (h) {
+    case InCircleHow::doubles: return "decided in double intervals";
+    case InCircleHow::mpfr: return "decided in MPFR intervals";
+    case InCircleHow::tie: return "tie";
+    case InCircleHow::no_center: return "no certified center";
+  }
+  return "?";
+}
+
+namespace {
+
+// phi(c) = |a - c|^2 - |d - c|^2 = |a|^2 - |d|^2 - 2 c . (a - d) over the box c: positive when d is
+// nearer the center than a (inside the sphere through a, b, c about c).
+template <class I>
+UncertainSign nearer(const Point3& a, const Point3& d, const I& cx, const I& cy, const I& cz) {
+  const I ax(a.x), ay(a.y), az(a.z), dx(d.x), dy(d.y), dz(d.z);
+  const I lhs = (square(ax) + square(ay) + square(az)) - (square(dx) + square(dy) + square(dz));
+  const I dot = cx * (ax - dx) + cy * (ay - dy) + cz * (az - dz);
+  return (lhs - I(2.0) * dot).sign();
+}
+
+Sign decided_sign(UncertainSign u) { return u == UncertainSign::positive ? Sign::positive : Sign::negative; }
+
+}  // namespace
+
+SurfaceInCircle surface_incircle(const ImplicitSurface& s, const Point3& a, const Point3& b, const Point3& c,
+                                 const Point3& d, double range_factor) {
+  require(is_finite(d), "surface_incircle: d is not finite");
+  SurfaceInCircle out;
+  out.center = surface_circumcenter(s, {a, b, c}, range_factor);
+  out.precision = out.center.precision;
+  if (out.center.status != CenterStatus::certified && out.center.status != CenterStatus::several_roots) {
+    out.how = InCircleHow::no_center;
+    return out;
+  }
+  // The center's box: every coordinate within `bound` of the point.
+  const Point3& p = out.center.point;
+  const double e = out.center.bound;
+  const auto around = [e](double x) { return Interval(x) + Interval(-e, e); };
+  const UncertainSign first = nearer(a, d, around(p.x), around(p.y), around(p.z));
+  if (first == UncertainSign::positive || first == UncertainSign::negative) {
+    out.sign = decided_sign(first);
+    out.how = out.center.precision > 53 ? InCircleHow::mpfr : InCircleHow::doubles;
+    return out;
+  }
+  // The center again, tighter: its enclosure in MPFR intervals at growing precision.
+  if (s.has_big_enclosures()) {
+    const Triangle3 t{a, b, c};
+    const Start st = start(s, t, range_factor);
+    for (const int bits : retry_bits) {
+      const BigInterval::Precision scope(bits);
+      out.precision = bits;
+      Line<BigInterval> bl;
+      Roots<BigInterval> r;
+      if (!big_roots(s, t, range_factor, st, bl, r) || !decided(r) || r.found.empty()) continue;
+      const BigInterval* best = &r.found.front();
+      for (const BigInterval& f : r.found)
+        if (nearest(f) < nearest(*best)) best = &f;
+      const IBox3<BigInterval> box = along(bl, *best);
+      const UncertainSign sign = nearer(a, d, box.x, box.y, box.z);
+      if (sign == UncertainSign::positive || sign == UncertainSign::negative) {
+        out.sign = decided_sign(sign);
+        out.how = InCircleHow::mpfr;
+        return out;
+      }
+    }
+  }
+  out.sign = Sign::zero;
+  out.how = InCircleHow::tie;
   return out;
 }
 

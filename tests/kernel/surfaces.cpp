@@ -429,6 +429,101 @@ BOOST_AUTO_TEST_CASE(user_surfaces) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+// --- The surface in-circle test ---------------------------------------------------------------------
+
+namespace {
+
+// The oracle's sign of |a - c|^2 - |d - c|^2 at the exact surface circumcenter c = o + t n of a, b, c
+// on the unit sphere (t the quadratic's root of smaller |t| within range, as the solver takes):
+// +1 inside, -1 outside, 0 when it cannot tell at 266 bits (|phi| < 1e-70), 2 when no root in range.
+int oracle_incircle(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const Triangle3 t{a, b, c};
+  const BigLine l = big_line(t);
+  const Big w[3] = {1, 1, 1}, z[3] = {0, 0, 0};
+  std::vector<Big> roots = quadric_roots(l, w, z, Big(1));
+  const Big nlen = sqrt(dotb(l.n, l.n)), R = sqrt(dotb(sub(l.o, big(a)), sub(l.o, big(a))));
+  std::erase_if(roots, [&](const Big& r) { return abs(r) * nlen > R; });
+  if (roots.empty()) return 2;
+  const Big root = roots.size() == 2 && abs(roots[1]) < abs(roots[0]) ? roots[1] : roots[0];
+  const BigPoint center{l.o.x + root * l.n.x, l.o.y + root * l.n.y, l.o.z + root * l.n.z};
+  const BigPoint da = sub(big(a), center), dd = sub(big(d), center);
+  const Big phi = dotb(da, da) - dotb(dd, dd);
+  if (abs(phi) < Big(1e-70)) return 0;
+  return phi > 0 ? 1 : -1;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(surface_incircle_test)
+
+// Random triangles on the unit sphere and a fourth point near their circumcircle (inside, outside,
+// and within 1e-15 of it): every decided sign is the oracle's, and near ties are decided in MPFR.
+BOOST_AUTO_TEST_CASE(decided_signs_are_the_oracles) {
+  const auto s = sphere_surface(1.0);
+  Rng rng(31);
+  std::size_t wrong = 0, decided = 0, in_mpfr = 0, ties = 0, no_center = 0;
+  const std::size_t n = 20000 / count_divisor;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double th = 0.3 + 2.5 * rng.unit(), ph = 6.283185307179586 * rng.unit(), h = std::pow(10.0, -4 * rng.unit());
+    const Point3 a = on_sphere(th, ph), b = on_sphere(th + h, ph + h * rng.unit()), c = on_sphere(th + h * rng.unit(), ph - h);
+    // d: 2 c - a scaled by 2 + push (push from 1e-1 down to 1e-16, either sign) about a, then put
+    // on the sphere: near the circle, at every distance from it down to rounding.
+    const SurfaceCenter cc = surface_circumcenter(*s, {a, b, c});
+    if (cc.status != CenterStatus::certified) continue;
+    const Vector3 toward = cc.point - a;
+    const double push = (rng.unit() < 0.5 ? -1 : 1) * std::pow(10.0, -1 - 15 * rng.unit());
+    Point3 d = a + (2 + push) * dot(toward, toward) / dot(toward, toward) * toward;
+    const double len = std::hypot(d.x, d.y, d.z);
+    d = {d.x / len, d.y / len, d.z / len};
+    const SurfaceInCircle got = surface_incircle(*s, a, b, c, d);
+    const int want = oracle_incircle(a, b, c, d);
+    if (got.how == InCircleHow::no_center) {
+      ++no_center;
+      continue;
+    }
+    if (got.how == InCircleHow::tie) {
+      ++ties;
+      if (want != 0 && ++wrong <= 5) BOOST_ERROR("a tie where the oracle says " << want);
+      continue;
+    }
+    ++decided;
+    if (got.how == InCircleHow::mpfr) ++in_mpfr;
+    if (to_int(got.sign) != want && ++wrong <= 5)
+      BOOST_ERROR("triangle " << i << ": sign " << to_int(got.sign) << ", the oracle's " << want);
+    BOOST_TEST(got.inside() == (got.sign == Sign::positive));
+  }
+  BOOST_TEST_MESSAGE(decided << " decided (" << in_mpfr << " in MPFR), " << ties << " ties, " << no_center
+                             << " without a certified center");
+  BOOST_TEST(wrong == 0u);
+  BOOST_TEST(in_mpfr > 0u);
+  BOOST_TEST(ties == 0u);
+}
+
+// Exactly cocircular points (symmetric in their coordinates: phi is identically 0) are a tie at
+// 1024 bits, read as not inside; one ulp away it is decided, in MPFR.
+BOOST_AUTO_TEST_CASE(exact_ties_and_one_ulp_away) {
+  const auto s = sphere_surface(1.0);
+  const Point3 a{0.6, 0, 0.8}, b{0.8, 0, 0.6}, c{0, 0.6, 0.8};
+  const SurfaceInCircle tie = surface_incircle(*s, a, b, c, {0.6, 0.8, 0});
+  BOOST_TEST((tie.how == InCircleHow::tie));
+  BOOST_TEST((tie.sign == Sign::zero));
+  BOOST_TEST(tie.precision == 1024);
+  BOOST_TEST(!tie.inside());
+  for (const double y : {std::nextafter(0.8, 1.0), std::nextafter(0.8, 0.0)}) {
+    const Point3 d{0.6, y, 0};
+    const SurfaceInCircle near = surface_incircle(*s, a, b, c, d);
+    BOOST_TEST((near.how == InCircleHow::mpfr));
+    BOOST_TEST(to_int(near.sign) == oracle_incircle(a, b, c, d));
+  }
+  // No center: the line of centers misses the sphere.
+  const SurfaceInCircle none = surface_incircle(*s, {5, 5, 5}, {5.1, 5, 5}, {5, 5.1, 5}, {5, 5, 5.1});
+  BOOST_TEST((none.how == InCircleHow::no_center));
+  BOOST_TEST((none.center.status == CenterStatus::no_root));
+  BOOST_CHECK_THROW(surface_incircle(*s, a, b, c, {NAN, 0, 0}), Error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
 // --- Expressions -------------------------------------------------------------------------------
 
 namespace {

@@ -50,6 +50,19 @@ gq_cli_test(cli_circumcenter_on_an_implicit_sphere EXIT 0
 gq_cli_test(cli_circumcenter_rejects_a_bad_expression EXIT 1
             ARGS circumcenter "implicit(\"x^2 + (y\",-1,-1,-1,1,1,1)" 0 0 0 1 0 0 0 1 0 STDERR "position 9")
 gq_cli_test(cli_circumcenter_needs_nine_numbers EXIT 2 ARGS circumcenter "sphere(1)" 0 0 0 STDERR "nine numbers")
+gq_cli_test(cli_incircle_inside EXIT 0 ARGS incircle "sphere(1)" 1 0 0 0 1 0 0 0 1 0.6 0.6 0.52915026221291817
+            STDOUT "^[+]1 inside doubles 53\n$" QUIET)
+gq_cli_test(cli_incircle_outside EXIT 0 ARGS incircle "sphere(1)" 1 0 0 0 1 0 0 0 1 0 0 -1
+            STDOUT "^-1 outside doubles 53\n$" QUIET)
+# Exactly cocircular (phi is identically 0): a tie at 1024 bits; one ulp off it, decided in MPFR.
+gq_cli_test(cli_incircle_reports_a_tie EXIT 0 ARGS incircle "sphere(1)" 0.6 0 0.8 0.8 0 0.6 0 0.6 0.8 0.6 0.8 0
+            STDOUT "^[+]0 on tie 1024\n$" QUIET)
+gq_cli_test(cli_incircle_decides_near_ties_in_mpfr EXIT 0
+            ARGS incircle "sphere(1)" 0.6 0 0.8 0.8 0 0.6 0 0.6 0.8 0.6 0.80000000000000016 0
+            STDOUT "^[+-]1 (inside|outside) mpfr (128|256|512|1024)\n$" QUIET)
+gq_cli_test(cli_incircle_without_a_center EXIT 0 ARGS incircle "sphere(1)" 5 5 5 5.1 5 5 5 5.1 5 5 5 5.1
+            STDOUT "^[+]0 undecided no_center 53 no_root\n$" QUIET)
+gq_cli_test(cli_incircle_needs_twelve_numbers EXIT 2 ARGS incircle "sphere(1)" 0 0 0 STDERR "twelve numbers")
 gq_cli_test(cli_circumcenter_rejects_a_degenerate_triangle EXIT 1 ARGS circumcenter "sphere(1)" 0 0 0 1 1 1 2 2 2 STDERR "degenerate")
 
 gq_cli_test(cli_predicates_on_hard_cases_exits_0 EXIT 0 ARGS predicates ${hard_cases}

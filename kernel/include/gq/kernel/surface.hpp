@@ -105,4 +105,38 @@ SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t,
 /// "certified", "no root in range", "several roots in range", "uncertain".
 const char* to_string(CenterStatus s) noexcept;
 
+/// How surface_incircle() decided.
+enum class InCircleHow {
+  doubles,    ///< from the center's double-interval enclosure
+  mpfr,       ///< from an MPFR enclosure of the center (128 to 1024 bits)
+  tie,        ///< undecided at 1024 bits: d is on the circle as far as that precision tells
+  no_center,  ///< the center is not certified (no root, uncertain): nothing decided
+};
+
+/// The surface in-circle test's answer.
+struct SurfaceInCircle {
+  /// positive: d is strictly inside the surface circumcircle of a, b, c (nearer the exact surface
+  /// circumcenter than a is); negative: strictly outside; zero: a tie or no center (see how).
+  Sign sign = Sign::zero;
+  InCircleHow how = InCircleHow::no_center;
+  int precision = 53;    ///< the bits of the arithmetic that decided it (the last tried for a tie)
+  SurfaceCenter center;  ///< the center of a, b, c (surface_circumcenter's answer)
+  /// The flip rule's reading: inside only when proven. A tie counts as not inside, so that an edge
+  /// between cocircular points is never flipped (both diagonals stay legal and flipping stops).
+  bool inside() const noexcept { return sign == Sign::positive; }
+};
+
+/// Is d inside the surface circumcircle of a, b, c (the part of the surface within the sphere
+/// through them about their surface circumcenter)? Decided from the certified center: the sign of
+/// |a - c|^2 - |d - c|^2 over the center's enclosure c; when that enclosure straddles, the center
+/// is enclosed again in MPFR intervals at 128, 256, 512 and 1024 bits (surfaces with MPFR
+/// enclosures); what is still undecided is reported as a tie. For several roots in range the
+/// nearest is used, as by surface_circumcenter. Throws as surface_circumcenter does, and if d is
+/// not finite.
+SurfaceInCircle surface_incircle(const ImplicitSurface& s, const Point3& a, const Point3& b, const Point3& c,
+                                 const Point3& d, double range_factor = 1.0);
+
+/// "decided in double intervals", "decided in MPFR intervals", "tie", "no certified center".
+const char* to_string(InCircleHow h) noexcept;
+
 }  // namespace gq
