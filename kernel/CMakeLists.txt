@@ -1,5 +1,5 @@
 set(GQ_KERNEL_SOURCES src/kernel.cpp src/number_types.cpp src/predicates.cpp src/exact_point.cpp src/constructions.cpp
-                      src/surface.cpp src/expression.cpp src/big_interval.cpp)
+                      src/surface.cpp src/expression.cpp src/big_interval.cpp src/patch.cpp)
 
 # gq/kernel/build_config.hpp for a kernel library built with first-stage counting on (1) or off (0),
 # in DIR/include.

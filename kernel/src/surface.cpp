@@ -26,7 +26,10 @@
 #include <utility>
 #include <vector>
 
+#include "detail/center_line.hpp"
 #include "detail/formulas.hpp"
+#include "detail/interval_face.hpp"
+#include "detail/root_search.hpp"
 
 namespace gq {
 
@@ -34,6 +37,14 @@ namespace {
 
 using detail::norm_up;
 using detail::Vec3;
+using namespace detail::face;
+using detail::decided;
+using detail::find_roots;
+using detail::Roots;
+using detail::Line;
+using detail::enclose_line;
+using detail::along;
+using detail::collinear;
 
 std::string number(double x) {
   char buf[32];
@@ -162,84 +173,7 @@ class Callables final : public ImplicitSurface {
   ImplicitCallables f_;
 };
 
-// --- The interval types' common face -------------------------------------------------------------
-
-bool zero_in(const Interval& x) { return !(x.lo() > 0.0 || x.hi() < 0.0); }
-bool zero_in(const BigInterval& x) { return x.contains_zero(); }
-bool inside(const Interval& inner, const Interval& outer) {
-  return outer.lo() < inner.lo() && inner.hi() < outer.hi();
-}
-bool inside(const BigInterval& inner, const BigInterval& outer) { return inner.strictly_inside(outer); }
-bool overlap(const Interval& a, const Interval& b) { return a.lo() <= b.hi() && b.lo() <= a.hi(); }
-bool overlap(const BigInterval& a, const BigInterval& b) { return a.overlaps(b); }
-// The common part. Pre: overlap(a, b).
-Interval common(const Interval& a, const Interval& b) {
-  return Interval(std::max(a.lo(), b.lo()), std::min(a.hi(), b.hi()));
-}
-BigInterval common(const BigInterval& a, const BigInterval& b) { return a.meet(b); }
-bool unbounded(const Interval& x) { return !(std::isfinite(x.lo()) && std::isfinite(x.hi())); }
-bool unbounded(const BigInterval& x) { return !(std::isfinite(x.lo_down()) && std::isfinite(x.hi_up())); }
-double width_of(const Interval& x) { return x.width(); }
-double width_of(const BigInterval& x) { return x.width_up(); }
-Interval outward(const Interval& x) { return x; }
-Interval outward(const BigInterval& x) { return x.to_interval(); }
-// A point of x near its middle (x itself if it has no point strictly between its bounds).
-Interval middle_of(const Interval& x) {
-  const double m = x.lo() / 2 + x.hi() / 2;
-  return Interval(m >= x.lo() && m <= x.hi() ? m : x.lo());
-}
-BigInterval middle_of(const BigInterval& x) { return x.middle(); }
-// The two halves; false when x is too narrow to split at its precision.
-bool halves(const Interval& x, Interval& left, Interval& right) {
-  const double m = x.lo() / 2 + x.hi() / 2;
-  if (!(m > x.lo() && m < x.hi())) return false;
-  left = Interval(x.lo(), m);
-  right = Interval(m, x.hi());
-  return true;
-}
-bool halves(const BigInterval& x, BigInterval& left, BigInterval& right) {
-  x.split(left, right);
-  return left.width_up() < x.width_up() && right.width_up() < x.width_up();
-}
-// x widened by pad on both sides, within `range`.
-Interval padded(const Interval& x, double pad, const Interval& range) {
-  return Interval(std::max(range.lo(), x.lo() - pad), std::min(range.hi(), x.hi() + pad));
-}
-BigInterval padded(const BigInterval& x, double pad, const BigInterval& range) {
-  return (x + BigInterval(-pad, pad)).meet(range);
-}
-// The smallest |u| over x, rounded down.
-double nearest(const Interval& x) {
-  return zero_in(x) ? 0.0 : std::min(std::fabs(x.lo()), std::fabs(x.hi()));
-}
-double nearest(const BigInterval& x) { return x.magnitude_low(); }
-
 // --- The line of centers -----------------------------------------------------------------------------
-
-// The line of centers o + u n, with o and n enclosed in I from the exact points.
-template <class I>
-struct Line {
-  detail::Vec3<I> o, n;
-  I den;  // 2 |n|^2: positive (proven) unless the enclosure is too wide
-};
-
-template <class I>
-Line<I> enclose_line(const Triangle3& t) {
-  const Point3 &a = t.a, &b = t.b, &c = t.c;
-  const detail::Vec3<I> ib{I(b.x) - I(a.x), I(b.y) - I(a.y), I(b.z) - I(a.z)};
-  const detail::Vec3<I> ic{I(c.x) - I(a.x), I(c.y) - I(a.y), I(c.z) - I(a.z)};
-  Line<I> l;
-  const detail::Vec3<I> iu = detail::circumcenter_offset(ib, ic, l.den);
-  l.o = {I(a.x) + iu.x, I(a.y) + iu.y, I(a.z) + iu.z};
-  l.n = detail::cross(ib, ic);
-  return l;
-}
-
-// The box o + u n over the interval u.
-template <class I>
-IBox3<I> along(const Line<I>& l, const I& u) {
-  return {l.o.x + u * l.n.x, l.o.y + u * l.n.y, l.o.z + u * l.n.z};
-}
 
 template <class I>
 I g_of(const ImplicitSurface& s, const Line<I>& l, const I& u) {
@@ -252,116 +186,14 @@ I dg_of(const ImplicitSurface& s, const Line<I>& l, const I& u) {
   return gr[0] * l.n.x + gr[1] * l.n.y + gr[2] * l.n.z;
 }
 
-// One interval Newton step on u (about a point near its middle); unbounded when the slope's
-// enclosure holds 0.
+// g(u) = F(o + u n) and its slope, for the root search.
 template <class I>
-I newton_step(const ImplicitSurface& s, const Line<I>& l, const I& u) {
-  const I m = middle_of(u);
-  const I d = dg_of(s, l, u);
-  if (zero_in(d)) return I::whole();
-  return m - g_of(s, l, m) / d;
-}
-
-enum class Piece { none, one, unknown };
-
-// What interval Newton proves about u: no root, exactly one (its enclosure in `root`), or unknown.
-template <class I>
-Piece classify(const ImplicitSurface& s, const Line<I>& l, I u, I& root) {
-  if (!zero_in(g_of(s, l, u))) return Piece::none;
-  for (int k = 0; k < 8; ++k) {
-    const I n = newton_step(s, l, u);
-    if (unbounded(n)) return Piece::unknown;
-    if (inside(n, u)) {
-      // Proven; a few more steps tighten the enclosure (each stays proven: it is inside the last).
-      root = n;
-      for (int j = 0; j < 4; ++j) {
-        const I next = newton_step(s, l, root);
-        if (!overlap(next, root)) break;
-        I both = common(next, root);
-        if (!(width_of(both) < width_of(root))) break;
-        root = std::move(both);
-      }
-      return Piece::one;
-    }
-    if (!overlap(n, u)) return Piece::none;
-    I both = common(n, u);
-    if (!(width_of(both) < width_of(u))) return Piece::unknown;
-    u = std::move(both);
-  }
-  return Piece::unknown;
-}
-
-// The roots of g in the range, each in an enclosure that holds exactly one.
-template <class I>
-struct Roots {
-  std::vector<I> found;
-  bool undecided = false;  // a piece was left unknown
-  bool capped = false;     // ... because the piece budget ran out (more precision will not help)
+struct LineFunction {
+  const ImplicitSurface& s;
+  const Line<I>& l;
+  I value(const I& u) const { return g_of(s, l, u); }
+  I slope(const I& u) const { return dg_of(s, l, u); }
 };
-
-// The pieces of the range: each proven empty, proven to hold one root, or split. `u` is the
-// double Newton point (NaN if none); `min_width` the narrowest piece that is still split.
-template <class I>
-Roots<I> find_roots(const ImplicitSurface& s, const Line<I>& l, const I& range, double u, double min_width,
-                    std::size_t max_pieces) {
-  Roots<I> r;
-  const Interval outer = outward(range);
-  if (std::isfinite(u) && outer.contains(u) && !zero_in(dg_of(s, l, range))) {
-    // Monotone over the whole range: at most one root. Look for it next to Newton's point first.
-    double w = std::max(std::fabs(u) * 0x1p-40, outer.hi() * 0x1p-45);
-    for (int k = 0; k < 12 && r.found.empty(); ++k, w *= 64) {
-      I root;
-      if (classify(s, l, padded(I(u), w, range), root) == Piece::one) r.found.push_back(std::move(root));
-    }
-    if (!r.found.empty()) return r;
-  }
-  std::vector<I> todo;
-  todo.push_back(range);
-  for (std::size_t pieces = 0; !todo.empty() && r.found.size() < 2; ++pieces) {
-    if (pieces > max_pieces) {
-      r.undecided = r.capped = true;
-      break;
-    }
-    const I piece = std::move(todo.back());
-    todo.pop_back();
-    // Each piece is examined widened by 1/64 of its width on both sides (within the range), so
-    // that a root on a split point is inside some piece; a root found twice is merged below.
-    const I wide = padded(piece, width_of(piece) / 64, range);
-    I root;
-    const Piece p = classify(s, l, wide, root);
-    if (p == Piece::none) continue;
-    if (p == Piece::one && !zero_in(dg_of(s, l, wide))) {
-      // An enclosure overlapping one found before holds the same root if g is monotone over both
-      // (then the root is in their common part); otherwise this is left to more precision.
-      bool known = false;
-      for (I& f : r.found)
-        if (overlap(root, f)) {
-          known = true;
-          if (zero_in(dg_of(s, l, hull(root, f))))
-            r.undecided = true;
-          else
-            f = common(f, root);
-        }
-      if (!known) r.found.push_back(std::move(root));
-      continue;
-    }
-    // Unknown (or one root found where others may remain): split, unless too narrow to split.
-    I left, right;
-    if (width_of(piece) <= min_width || !halves(piece, left, right)) {
-      r.undecided = true;
-      continue;
-    }
-    todo.push_back(std::move(right));
-    todo.push_back(std::move(left));
-  }
-  return r;
-}
-
-// Whether the roots decide an answer: two or more found (several), or none left unknown.
-template <class I>
-bool decided(const Roots<I>& r) {
-  return r.found.size() >= 2 || !r.undecided;
-}
 
 // The answer from decided roots: the root nearest the triangle's plane, its box in space, and
 // the point (Newton's when its parameter is in the root's enclosure, else the box's middle).
@@ -392,14 +224,6 @@ void answer(const Line<I>& l, const Roots<I>& r, double u, const Point3& o, cons
   out.point = p;
   out.t = pt;
   out.status = r.found.size() >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
-}
-
-// Collinear vertices, decided exactly: every projection to a coordinate plane is degenerate.
-bool collinear(const Triangle3& t) {
-  const auto projected = [&](double Point3::*u, double Point3::*v) {
-    return orientation(Point2{t.a.*u, t.a.*v}, Point2{t.b.*u, t.b.*v}, Point2{t.c.*u, t.c.*v}) == Sign::zero;
-  };
-  return projected(&Point3::x, &Point3::y) && projected(&Point3::y, &Point3::z) && projected(&Point3::z, &Point3::x);
 }
 
 }  // namespace
@@ -456,19 +280,12 @@ struct Start {
 };
 
 Start start(const ImplicitSurface& s, const Triangle3& t, double range_factor) {
-  require(range_factor > 0 && std::isfinite(range_factor), "surface_circumcenter: range_factor must be positive");
-  require(is_finite(t.a) && is_finite(t.b) && is_finite(t.c), "surface_circumcenter: a vertex is not finite");
-  require(!collinear(t), "surface_circumcenter: the triangle is degenerate (its vertices are collinear)");
+  const detail::DoubleLine dl = detail::double_line(t, range_factor, "surface_circumcenter");
   Start st;
-  const Point3 &a = t.a, &b = t.b, &c = t.c;
-  const Vec3<double> db{b.x - a.x, b.y - a.y, b.z - a.z}, dc{c.x - a.x, c.y - a.y, c.z - a.z};
-  double den = 0;
-  const Vec3<double> du = detail::circumcenter_offset(db, dc, den);
-  st.o = {a.x + du.x, a.y + du.y, a.z + du.z};
-  const Vec3<double> dn = detail::cross(db, dc);
-  st.n = {dn.x, dn.y, dn.z};
-  st.reach = next_up(next_up(range_factor * std::hypot(du.x, du.y, du.z)) / std::hypot(st.n.x, st.n.y, st.n.z));
-  st.line_ok = std::isfinite(st.reach) && st.reach > 0 && is_finite(st.o);
+  st.o = dl.o;
+  st.n = dl.n;
+  st.reach = dl.reach;
+  st.line_ok = dl.ok;
   if (!st.line_ok) return st;
   // Newton in doubles from the triangle's plane.
   double u = 0.0;
@@ -498,7 +315,7 @@ bool big_roots(const ImplicitSurface& s, const Triangle3& t, double range_factor
     reach = next_up(range_factor * next_up(sqrt(r2 / n2).hi_up()));
     if (!(std::isfinite(reach) && reach > 0)) return false;
   }
-  r = find_roots(s, bl, BigInterval(-reach, reach), st.line_ok ? st.u : std::numeric_limits<double>::quiet_NaN(),
+  r = find_roots(LineFunction<BigInterval>{s, bl}, BigInterval(-reach, reach), st.line_ok ? st.u : std::numeric_limits<double>::quiet_NaN(),
                  std::ldexp(reach, 13 - BigInterval::precision()), 1000);
   return true;
 }
@@ -518,7 +335,7 @@ SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t,
   // The proof in double intervals.
   const Line<Interval> il = enclose_line<Interval>(t);
   if (st.line_ok && il.den.sign() == UncertainSign::positive) {
-    const Roots<Interval> r = find_roots(s, il, Interval(-st.reach, st.reach), st.u, st.reach * 0x1p-40, 4000);
+    const Roots<Interval> r = find_roots(LineFunction<Interval>{s, il}, Interval(-st.reach, st.reach), st.u, st.reach * 0x1p-40, 4000);
     if (decided(r)) {
       answer(il, r, st.u, st.o, st.n, out);
       return out;

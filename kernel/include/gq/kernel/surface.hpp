@@ -16,6 +16,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -94,6 +95,8 @@ struct SurfaceCenter {
   int precision = 53;   ///< the bits of the interval arithmetic that decided it (53: doubles; the
                         ///< MPFR retry: 128 to 1024; uncertain: the last precision tried)
   double t = 0.0;       ///< the line parameter of the center: point = o + t n (n unnormalized)
+  /// On a parametric patch (<gq/kernel/patch.hpp>): the (u, v) of the center; NaN otherwise.
+  Point2 parameters{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// The surface circumcenter of t on s: the root of g(u) = F(o + u n) nearest the triangle among

@@ -1,0 +1,46 @@
+// The elementary functions over gq::Interval, shared by the expression evaluator and the
+// parametric patches: the C library's result widened by one ulp each way, which is sound while the
+// library is off by less than one ulp (glibc documents this for these functions on x86_64; see
+// <gq/kernel/expression.hpp>).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <gq/kernel/interval.hpp>
+
+namespace gq::detail {
+
+inline Interval widen(double lo, double hi) { return Interval(next_down(lo), next_up(hi)); }
+inline Interval isqrt(const Interval& a) { return a.lo() < 0 ? Interval::whole() : sqrt(a); }
+inline Interval iexp(const Interval& a) {
+  return Interval(std::max(0.0, next_down(std::exp(a.lo()))), next_up(std::exp(a.hi())));
+}
+inline Interval ilog(const Interval& a) {
+  if (!(a.lo() > 0)) return Interval::whole();
+  return widen(std::log(a.lo()), std::log(a.hi()));
+}
+// sin over [lo, hi]: the ends, and +-1 where the interval may hold a peak (pi/2 + 2k pi) or a
+// trough (-pi/2 + 2k pi), located with a margin far above the rounding of the test.
+inline Interval isin(const Interval& a) {
+  const double lo = a.lo(), hi = a.hi();
+  if (!(std::isfinite(lo) && std::isfinite(hi)) || hi - lo >= 6.0 || std::fabs(lo) > 1e8 || std::fabs(hi) > 1e8)
+    return Interval(-1.0, 1.0);
+  const double s1 = std::sin(lo), s2 = std::sin(hi);
+  double bottom = next_down(std::min(s1, s2)), top = next_up(std::max(s1, s2));
+  const double two_pi = 2 * std::numbers::pi, margin = 1e-7;
+  auto holds = [&](double phase) {  // some phase + 2k pi within [lo - margin, hi + margin]
+    const double k = std::ceil((lo - margin - phase) / two_pi);
+    return phase + k * two_pi <= hi + margin;
+  };
+  if (holds(std::numbers::pi / 2)) top = 1.0;
+  if (holds(-std::numbers::pi / 2)) bottom = -1.0;
+  return Interval(std::max(-1.0, bottom), std::min(1.0, top));
+}
+inline Interval icos(const Interval& a) {
+  // cos(x) = sin(x + pi/2), pi/2 enclosed.
+  return isin(a + Interval(next_down(std::numbers::pi / 2), next_up(std::numbers::pi / 2)));
+}
+
+}  // namespace gq::detail

@@ -1,0 +1,776 @@
+// Parametric patches, boundary curves, and their certified solvers (<gq/kernel/patch.hpp>).
+//
+// Solver 1 on a patch: F(u, v, s) = P(u, v) - o - s n = 0, three unknowns. With o and n enclosed
+// in boxes from the exact points, F(W) and the Jacobian J(W) = [P_u, P_v, -n] are enclosed over a
+// box W. For a double point m in W and any double matrix Y (an approximate inverse of J at m),
+// Krawczyk's operator
+//     K(W) = m - Y F(m) + (I - Y J(W)) (W - m)
+// holds every root of F in W; K(W) strictly inside W proves exactly one root in W (for every o, n
+// in their boxes, so for the exact ones), and K(W) disjoint from W proves none. Over the whole
+// search window, ||I - Y J(W)||_inf < 1 proves every matrix in J(W) nonsingular, so F is
+// one-to-one on the (convex) window: at most one root there.
+//
+// Solver 2: h(s) = |C(s) - p|^2 - |C(s) - q|^2 = 2 C(s) . (q - p) + |p|^2 - |q|^2, one unknown, by
+// the interval Newton search of detail/root_search.hpp.
+//
+// Both repeat in MPFR intervals at 128, 256, 512 and 1024 bits when double intervals cannot decide.
+#include <gq/kernel/patch.hpp>
+
+#include <gq/kernel/error.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "detail/center_line.hpp"
+#include "detail/formulas.hpp"
+#include "detail/interval_face.hpp"
+#include "detail/interval_functions.hpp"
+#include "detail/root_search.hpp"
+
+namespace gq {
+
+namespace {
+
+using namespace detail::face;
+using detail::norm_up;
+
+constexpr int retry_bits[] = {128, 256, 512, 1024};
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw Error(what);
+}
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+// --- Elementary functions over double, Interval and BigInterval ------------------------------------
+
+double fsin(double x) { return std::sin(x); }
+double fcos(double x) { return std::cos(x); }
+double fsqrt(double x) { return std::sqrt(x); }
+double fabs_of(double x) { return std::fabs(x); }
+Interval fsin(const Interval& x) { return detail::isin(x); }
+Interval fcos(const Interval& x) { return detail::icos(x); }
+Interval fsqrt(const Interval& x) { return detail::isqrt(x); }
+Interval fabs_of(const Interval& x) { return abs(x); }
+BigInterval fsin(const BigInterval& x) { return sin(x); }
+BigInterval fcos(const BigInterval& x) { return cos(x); }
+BigInterval fsqrt(const BigInterval& x) { return sqrt(x); }
+BigInterval fabs_of(const BigInterval& x) { return abs(x); }
+
+// Which side of p the number x is on: -1 below, +1 at or above, 0 both (an interval across p).
+int side(double x, double p) { return x < p ? -1 : 1; }
+int side(const Interval& x, double p) { return x.hi() < p ? -1 : x.lo() >= p ? 1 : 0; }
+int side(const BigInterval& x, double p) { return side(x.to_interval(), p); }
+double join(double a, double) { return a; }
+Interval join(const Interval& a, const Interval& b) { return hull(a, b); }
+BigInterval join(const BigInterval& a, const BigInterval& b) { return hull(a, b); }
+
+// --- The patches -------------------------------------------------------------------------------------
+
+class Cylinder final : public ParametricPatch {
+ public:
+  Cylinder(double r, double h) : r_(r), h_(h) {}
+  PatchJet<double> jet(double u, double v) const override { return jet_of(u, v); }
+  PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
+  bool has_big_enclosures() const override { return true; }
+  PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
+  PatchDomain domain() const override { return {0, 2 * std::numbers::pi, 0, h_}; }
+  std::string describe() const override { return "cylinder(" + number(r_) + "," + number(h_) + ")"; }
+
+ private:
+  template <class T>
+  PatchJet<T> jet_of(const T& u, const T& v) const {
+    const T r(r_), c = fcos(u), s = fsin(u), zero(0.0);
+    return {{r * c, r * s, v}, {zero - r * s, r * c, zero}, {zero, zero, T(1.0)}};
+  }
+  double r_, h_;
+};
+
+class TorusPatch final : public ParametricPatch {
+ public:
+  TorusPatch(double big, double small, PatchDomain d) : big_(big), small_(small), d_(d) {}
+  PatchJet<double> jet(double u, double v) const override { return jet_of(u, v); }
+  PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
+  bool has_big_enclosures() const override { return true; }
+  PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
+  PatchDomain domain() const override { return d_; }
+  std::string describe() const override { return "torus_patch(" + number(big_) + "," + number(small_) + ")"; }
+
+ private:
+  template <class T>
+  PatchJet<T> jet_of(const T& u, const T& v) const {
+    const T R(big_), r(small_), cu = fcos(u), su = fsin(u), cv = fcos(v), sv = fsin(v), zero(0.0);
+    const T ring = R + r * cv;
+    return {{ring * cu, ring * su, r * sv},
+            {zero - ring * su, ring * cu, zero},
+            {zero - r * sv * cu, zero - r * sv * su, r * cv}};
+  }
+  double big_, small_;
+  PatchDomain d_;
+};
+
+// The NACA 4-digit wing (see the header). With xi = u^2 and the signed thickness
+// ts = 5 t (0.2969 u - u|u| Q(xi)), Q = 0.1260 + 0.3516 xi - 0.2843 xi^2 + 0.1036 xi^3 (u|u| is
+// sign(u) xi, so ts is sign(u) times the thickness y_t(xi)), the camber line yc(xi) with slope g:
+//   x = xi - ts sin(theta),  y = yc + ts cos(theta),  tan(theta) = g,
+// and their derivatives in u by the chain rule (d(u|u|)/du = 2|u|). The camber is piecewise at
+// xi = p (two parabolas meeting with equal slope); an interval across p takes both pieces' hull.
+class Wing final : public ParametricPatch {
+ public:
+  Wing(int naca, double chord, double span)
+      : naca_(naca), m_((naca / 1000) / 100.0), p_(((naca / 100) % 10) / 10.0), t_((naca % 100) / 100.0),
+        chord_(chord), span_(span) {}
+  PatchJet<double> jet(double u, double v) const override { return jet_of(u, v); }
+  PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
+  bool has_big_enclosures() const override { return true; }
+  PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
+  PatchDomain domain() const override { return {-1, 1, 0, span_}; }
+  std::string describe() const override {
+    char code[8];
+    std::snprintf(code, sizeof code, "%04d", naca_);
+    return "wing(" + std::string(code) + "," + number(chord_) + "," + number(span_) + ")";
+  }
+
+ private:
+  // yc, its slope g and g' (all in xi), for one piece: k (p - xi) slope form.
+  template <class T>
+  void piece(const T& xi, bool front, T& yc, T& g, T& gp) const {
+    if (m_ == 0.0) {
+      yc = g = gp = T(0.0);
+      return;
+    }
+    const double k = front ? m_ / (p_ * p_) : m_ / ((1 - p_) * (1 - p_));
+    const T K(k), P(p_);
+    yc = front ? K * (T(2.0) * P * xi - xi * xi) : K * (T(1.0) - T(2.0) * P + T(2.0) * P * xi - xi * xi);
+    g = T(2.0) * K * (P - xi);
+    gp = T(0.0) - T(2.0) * K;
+  }
+  template <class T>
+  PatchJet<T> jet_of(const T& u, const T& v) const {
+    const T zero(0.0), one(1.0), two(2.0), c(chord_);
+    const T xi = u * u, au = fabs_of(u);
+    const T Q = T(0.1260) + xi * (T(0.3516) + xi * (T(-0.2843) + xi * T(0.1036)));
+    const T dQ = T(0.3516) + xi * (T(-0.5686) + xi * T(0.3108));
+    const T five_t(5 * t_);
+    const T ts = five_t * (T(0.2969) * u - u * au * Q);
+    const T dts = five_t * (T(0.2969) - two * au * Q - two * xi * au * dQ);
+    T yc, g, gp;
+    const int at = p_ == 0.0 ? 1 : side(xi, p_);
+    if (at != 0) {
+      piece(xi, at < 0, yc, g, gp);
+    } else {
+      T yc2, g2, gp2;
+      piece(xi, true, yc, g, gp);
+      piece(xi, false, yc2, g2, gp2);
+      yc = join(yc, yc2);
+      g = join(g, g2);
+      gp = join(gp, gp2);
+    }
+    const T ci = one / fsqrt(one + g * g), si = g * ci;  // cos and sin of theta
+    const T dg = gp * two * u;                            // dg/du
+    const T ci3 = ci * ci * ci;
+    const T dci = zero - g * dg * ci3, dsi = dg * ci3;
+    const T x = xi - ts * si, y = yc + ts * ci;
+    const T dx = two * u - dts * si - ts * dsi, dy = two * u * g + dts * ci + ts * dci;
+    return {{c * x, c * y, v}, {c * dx, c * dy, zero}, {zero, zero, one}};
+  }
+  int naca_;
+  double m_, p_, t_, chord_, span_;
+};
+
+// --- The curves ----------------------------------------------------------------------------------------
+
+class SphereCircle final : public SurfaceCurve {
+ public:
+  SphereCircle(double r, double theta) : r_(r), theta_(theta), rs_(r * std::sin(theta)), rc_(r * std::cos(theta)) {}
+  CurveJet<double> jet(double s) const override { return jet_of(s); }
+  CurveJet<Interval> jet(const Interval& s) const override { return jet_of(s); }
+  bool has_big_enclosures() const override { return true; }
+  CurveJet<BigInterval> jet(const BigInterval& s) const override { return jet_of(s); }
+  std::array<double, 2> domain() const override { return {0, 2 * std::numbers::pi}; }
+  std::string describe() const override { return "circle(sphere(" + number(r_) + ")," + number(theta_) + ")"; }
+
+ private:
+  // The circle's radius and height are the doubles r sin(theta) and r cos(theta): the curve is that
+  // circle (on the sphere of radius hypot of the two, within an ulp of r).
+  template <class T>
+  CurveJet<T> jet_of(const T& s) const {
+    const T a(rs_), c = fcos(s), sn = fsin(s), zero(0.0);
+    return {{a * c, a * sn, T(rc_)}, {zero - a * sn, a * c, zero}};
+  }
+  double r_, theta_, rs_, rc_;
+};
+
+class IsoLine final : public SurfaceCurve {
+ public:
+  IsoLine(std::shared_ptr<const ParametricPatch> patch, bool fixed_u, double at)
+      : patch_(std::move(patch)), fixed_u_(fixed_u), at_(at) {}
+  CurveJet<double> jet(double s) const override { return jet_of(s); }
+  CurveJet<Interval> jet(const Interval& s) const override { return jet_of(s); }
+  bool has_big_enclosures() const override { return patch_->has_big_enclosures(); }
+  CurveJet<BigInterval> jet(const BigInterval& s) const override {
+    if (!patch_->has_big_enclosures()) return SurfaceCurve::jet(s);
+    return jet_of(s);
+  }
+  std::array<double, 2> domain() const override {
+    const PatchDomain d = patch_->domain();
+    return fixed_u_ ? std::array<double, 2>{d.v0, d.v1} : std::array<double, 2>{d.u0, d.u1};
+  }
+  std::string describe() const override {
+    return (fixed_u_ ? "u=" : "v=") + number(at_) + " on " + patch_->describe();
+  }
+
+ private:
+  template <class T>
+  CurveJet<T> jet_of(const T& s) const {
+    const PatchJet<T> j = fixed_u_ ? patch_->jet(T(at_), s) : patch_->jet(s, T(at_));
+    return {j.p, fixed_u_ ? j.pv : j.pu};
+  }
+  std::shared_ptr<const ParametricPatch> patch_;
+  bool fixed_u_;
+  double at_;
+};
+
+// --- 3-vectors and 3x3 matrices over I --------------------------------------------------------------
+
+template <class T>
+using V3 = std::array<T, 3>;
+template <class T>
+using M3 = std::array<std::array<T, 3>, 3>;
+
+// The inverse of a double matrix by the adjugate (nullopt: singular or not finite).
+std::optional<M3<double>> inverse(const M3<double>& a) {
+  M3<double> c;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::size_t i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      c[j][i] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];  // transposed cofactor
+    }
+  const double det = a[0][0] * c[0][0] + a[0][1] * c[1][0] + a[0][2] * c[2][0];
+  if (!(std::isfinite(det) && det != 0.0)) return std::nullopt;
+  for (auto& row : c)
+    for (double& x : row) x /= det;
+  return c;
+}
+
+// The patch system's residual and Jacobian over the box w = (u, v, s), for the line l.
+template <class I>
+struct PatchSystem {
+  const ParametricPatch& patch;
+  const detail::Line<I>& line;
+  V3<I> residual(const V3<I>& w) const {
+    const PatchJet<I> j = patch.jet(w[0], w[1]);
+    return {j.p[0] - line.o.x - w[2] * line.n.x, j.p[1] - line.o.y - w[2] * line.n.y,
+            j.p[2] - line.o.z - w[2] * line.n.z};
+  }
+  M3<I> jacobian(const V3<I>& w) const {
+    const PatchJet<I> j = patch.jet(w[0], w[1]);
+    const I zero(0.0);
+    return {{{j.pu[0], j.pv[0], zero - line.n.x}, {j.pu[1], j.pv[1], zero - line.n.y}, {j.pu[2], j.pv[2], zero - line.n.z}}};
+  }
+};
+
+template <class I>
+M3<double> middle_matrix(const M3<I>& a) {
+  M3<double> m;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      const Interval x = outward(a[i][j]);
+      m[i][j] = x.lo() / 2 + x.hi() / 2;
+    }
+  return m;
+}
+
+// E = I - Y J, and its infinity norm rounded up.
+template <class I>
+M3<I> defect(const M3<double>& y, const M3<I>& jac) {
+  M3<I> e;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      I sum(i == j ? 1.0 : 0.0);
+      for (std::size_t k = 0; k < 3; ++k) sum = sum - I(y[i][k]) * jac[k][j];
+      e[i][j] = sum;
+    }
+  return e;
+}
+
+template <class I>
+double norm_inf_up(const M3<I>& e) {
+  double best = 0;
+  for (const auto& row : e) {
+    Interval sum(0.0);
+    for (const I& x : row) {
+      const Interval o = outward(x);
+      sum = sum + Interval(std::max(std::fabs(o.lo()), std::fabs(o.hi())));
+    }
+    best = std::max(best, sum.hi());
+  }
+  return std::isnan(best) ? INFINITY : best;
+}
+
+// Krawczyk's operator over the box w about its middle point.
+template <class I>
+std::optional<V3<I>> krawczyk(const PatchSystem<I>& f, const V3<I>& w) {
+  V3<I> m;
+  V3<double> md;
+  for (std::size_t i = 0; i < 3; ++i) {
+    m[i] = middle_of(w[i]);
+    const Interval o = outward(m[i]);
+    md[i] = o.lo() / 2 + o.hi() / 2;
+    m[i] = I(md[i]);
+  }
+  const M3<I> jac = f.jacobian(w);
+  const std::optional<M3<double>> y = inverse(middle_matrix(jac));
+  if (!y) return std::nullopt;
+  const V3<I> fm = f.residual(m);
+  const M3<I> e = defect(*y, jac);
+  V3<I> k;
+  for (std::size_t i = 0; i < 3; ++i) {
+    I sum = m[i];
+    for (std::size_t j = 0; j < 3; ++j) sum = sum - I((*y)[i][j]) * fm[j] + e[i][j] * (w[j] - m[j]);
+    k[i] = sum;
+  }
+  return k;
+}
+
+template <class I>
+bool box_inside(const V3<I>& a, const V3<I>& b) {
+  return inside(a[0], b[0]) && inside(a[1], b[1]) && inside(a[2], b[2]);
+}
+template <class I>
+bool box_overlap(const V3<I>& a, const V3<I>& b) {
+  return overlap(a[0], b[0]) && overlap(a[1], b[1]) && overlap(a[2], b[2]);
+}
+template <class I>
+V3<I> box_common(const V3<I>& a, const V3<I>& b) {
+  return {common(a[0], b[0]), common(a[1], b[1]), common(a[2], b[2])};
+}
+template <class I>
+V3<I> box_hull(const V3<I>& a, const V3<I>& b) {
+  return {hull(a[0], b[0]), hull(a[1], b[1]), hull(a[2], b[2])};
+}
+// At most one root in the box: the Jacobian's enclosure is regular there.
+template <class I>
+bool one_to_one(const PatchSystem<I>& f, const V3<I>& w) {
+  const M3<I> jac = f.jacobian(w);
+  const std::optional<M3<double>> y = inverse(middle_matrix(jac));
+  return y && norm_inf_up(defect(*y, jac)) < 1.0;
+}
+
+enum class BoxVerdict { none, one, unknown };
+
+// What Krawczyk proves about the box w: no root, exactly one (its enclosure in root), or unknown;
+// a few steps w <- K(w) n w first when the box shrinks.
+template <class I>
+BoxVerdict classify_box(const PatchSystem<I>& f, V3<I> w, V3<I>& root) {
+  const V3<I> fw = f.residual(w);
+  if (!zero_in(fw[0]) || !zero_in(fw[1]) || !zero_in(fw[2])) return BoxVerdict::none;
+  for (int step = 0; step < 6; ++step) {
+    const std::optional<V3<I>> k = krawczyk(f, w);
+    if (!k || unbounded((*k)[0]) || unbounded((*k)[1]) || unbounded((*k)[2])) return BoxVerdict::unknown;
+    if (box_inside(*k, w)) {
+      root = *k;
+      // Tighten while it shrinks: each K of a box holding the root holds it (and Krawczyk's
+      // operator contracts quadratically once the box is small).
+      for (int j = 0; j < 30; ++j) {
+        const std::optional<V3<I>> again = krawczyk(f, root);
+        if (!again || !box_overlap(*again, root)) break;
+        const V3<I> next = box_common(*again, root);
+        bool smaller = false;
+        for (std::size_t i = 0; i < 3; ++i) smaller = smaller || width_of(next[i]) < width_of(root[i]);
+        root = next;
+        if (!smaller) break;
+      }
+      return BoxVerdict::one;
+    }
+    if (!box_overlap(*k, w)) return BoxVerdict::none;
+    const V3<I> both = box_common(*k, w);
+    double shrink = 0;
+    for (std::size_t i = 0; i < 3; ++i) shrink = std::max(shrink, width_of(both[i]) / std::max(width_of(w[i]), 1e-300));
+    w = both;
+    if (shrink > 0.9) return BoxVerdict::unknown;
+  }
+  return BoxVerdict::unknown;
+}
+
+template <class I>
+struct BoxRoots {
+  std::vector<V3<I>> found;
+  bool undecided = false;
+  bool capped = false;
+};
+
+// The roots in the window: the fast path (the window one-to-one, Krawczyk next to Newton's
+// point), else boxes proven empty, proven to hold one root, or split along their widest side.
+template <class I>
+BoxRoots<I> find_patch_roots(const PatchSystem<I>& f, const V3<I>& window, const V3<double>& newton,
+                             bool newton_ok, const V3<double>& scale, std::size_t max_boxes, int bits) {
+  BoxRoots<I> r;
+  const auto in_window = [&](const V3<double>& w) {
+    for (std::size_t i = 0; i < 3; ++i)
+      if (!outward(window[i]).contains(w[i])) return false;
+    return true;
+  };
+  if (newton_ok && in_window(newton) && one_to_one(f, window)) {
+    double k = 0x1p-40;
+    for (int step = 0; step < 10 && r.found.empty(); ++step, k *= 64) {
+      V3<I> near;
+      for (std::size_t i = 0; i < 3; ++i) near[i] = padded(I(newton[i]), k * scale[i], window[i]);
+      V3<I> root;
+      if (classify_box(f, near, root) == BoxVerdict::one && box_inside(root, window)) r.found.push_back(root);
+    }
+    if (!r.found.empty()) return r;
+  }
+  std::vector<V3<I>> todo{window};
+  const double narrowest = std::ldexp(1.0, bits <= 53 ? -40 : 13 - bits);
+  for (std::size_t boxes = 0; !todo.empty() && r.found.size() < 2; ++boxes) {
+    if (boxes > max_boxes) {
+      r.undecided = r.capped = true;
+      break;
+    }
+    const V3<I> box = std::move(todo.back());
+    todo.pop_back();
+    V3<I> wide;
+    for (std::size_t i = 0; i < 3; ++i) wide[i] = padded(box[i], width_of(box[i]) / 64, window[i]);
+    V3<I> root;
+    const BoxVerdict v = classify_box(f, wide, root);
+    if (v == BoxVerdict::none) continue;
+    if (v == BoxVerdict::one) {
+      bool known = false;
+      for (V3<I>& k : r.found)
+        if (box_overlap(k, root)) {
+          known = true;
+          if (one_to_one(f, box_hull(k, root)))
+            k = box_common(k, root);
+          else
+            r.undecided = true;
+        }
+      if (!known) r.found.push_back(root);
+      continue;
+    }
+    // Split the side widest relative to the window.
+    std::size_t side_i = 0;
+    double widest = -1;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double rel = width_of(box[i]) / scale[i];
+      if (rel > widest) {
+        widest = rel;
+        side_i = i;
+      }
+    }
+    I left, right;
+    if (widest <= narrowest || !halves(box[side_i], left, right)) {
+      r.undecided = true;
+      continue;
+    }
+    V3<I> a = box, b = box;
+    a[side_i] = left;
+    b[side_i] = right;
+    todo.push_back(std::move(b));
+    todo.push_back(std::move(a));
+  }
+  return r;
+}
+
+// The answer from decided roots: the one nearest the triangle's plane (smallest |s|).
+template <class I>
+void patch_answer(const ParametricPatch& patch, const detail::Line<I>& l, const BoxRoots<I>& r,
+                  const V3<double>& newton, bool newton_ok, SurfaceCenter& out) {
+  if (r.found.empty()) {
+    out.status = CenterStatus::no_root;
+    return;
+  }
+  const V3<I>* best = &r.found.front();
+  for (const V3<I>& f : r.found)
+    if (nearest(f[2]) < nearest((*best)[2])) best = &f;
+  // The center is in o + S n and in P(U, V): their common part.
+  const IBox3<I> on_line = detail::along(l, (*best)[2]);
+  const PatchJet<I> j = patch.jet((*best)[0], (*best)[1]);
+  const I* line_c[3] = {&on_line.x, &on_line.y, &on_line.z};
+  Interval box[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Interval a = outward(*line_c[i]), b = outward(j.p[static_cast<std::size_t>(i)]);
+    if (!overlap(a, b)) {
+      out.status = CenterStatus::uncertain;
+      return;
+    }
+    box[i] = common(a, b);
+  }
+  const Interval U = outward((*best)[0]), V = outward((*best)[1]), S = outward((*best)[2]);
+  Point3 p{NAN, NAN, NAN};
+  Point2 uv{U.lo() / 2 + U.hi() / 2, V.lo() / 2 + V.hi() / 2};
+  double s = S.lo() / 2 + S.hi() / 2;
+  if (newton_ok && U.contains(newton[0]) && V.contains(newton[1]) && S.contains(newton[2])) {
+    p = patch.point(newton[0], newton[1]);
+    uv = {newton[0], newton[1]};
+    s = newton[2];
+  }
+  if (!is_finite(p) || !box[0].contains(p.x) || !box[1].contains(p.y) || !box[2].contains(p.z))
+    p = {box[0].lo() / 2 + box[0].hi() / 2, box[1].lo() / 2 + box[1].hi() / 2, box[2].lo() / 2 + box[2].hi() / 2};
+  out.bound = norm_up(box[0].max_distance(p.x), box[1].max_distance(p.y), box[2].max_distance(p.z));
+  if (!std::isfinite(out.bound)) {
+    out.bound = INFINITY;
+    out.status = CenterStatus::uncertain;
+    return;
+  }
+  out.point = p;
+  out.parameters = uv;
+  out.t = s;
+  out.status = r.found.size() >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
+}
+
+template <class I>
+V3<I> window_of(const V3<double>& lo, const V3<double>& hi) {
+  return {I(lo[0], hi[0]), I(lo[1], hi[1]), I(lo[2], hi[2])};
+}
+
+}  // namespace
+
+PatchJet<BigInterval> ParametricPatch::jet(const BigInterval&, const BigInterval&) const {
+  throw Error(describe() + ": no MPFR enclosure of the patch is available");
+}
+Point3 ParametricPatch::point(double u, double v) const {
+  const PatchJet<double> j = jet(u, v);
+  return {j.p[0], j.p[1], j.p[2]};
+}
+CurveJet<BigInterval> SurfaceCurve::jet(const BigInterval&) const {
+  throw Error(describe() + ": no MPFR enclosure of the curve is available");
+}
+Point3 SurfaceCurve::point(double s) const {
+  const CurveJet<double> j = jet(s);
+  return {j.p[0], j.p[1], j.p[2]};
+}
+
+std::shared_ptr<const ParametricPatch> cylinder_patch(double r, double height) {
+  require(r > 0 && height > 0 && std::isfinite(r) && std::isfinite(height),
+          "cylinder: the radius and the height must be positive and finite");
+  return std::make_shared<Cylinder>(r, height);
+}
+
+std::shared_ptr<const ParametricPatch> torus_patch(double R, double r, PatchDomain d) {
+  require(R > r && r > 0 && std::isfinite(R), "torus_patch: the radii must satisfy R > r > 0 and be finite");
+  require(d.u0 < d.u1 && d.v0 < d.v1 && std::isfinite(d.u0) && std::isfinite(d.u1) && std::isfinite(d.v0) &&
+              std::isfinite(d.v1),
+          "torus_patch: the parameter rectangle must be finite and not empty");
+  return std::make_shared<TorusPatch>(R, r, d);
+}
+
+std::shared_ptr<const ParametricPatch> wing_patch(int naca, double chord, double span) {
+  require(naca >= 1 && naca <= 9999 && naca % 100 != 0, "wing: the NACA code must be 0001..9999 with a thickness");
+  const int m = naca / 1000, p = (naca / 100) % 10;
+  require((m == 0) == (p == 0), "wing: a NACA code with camber needs its position (the second digit), and only then");
+  require(chord > 0 && span > 0 && std::isfinite(chord) && std::isfinite(span),
+          "wing: the chord and the span must be positive and finite");
+  return std::make_shared<Wing>(naca, chord, span);
+}
+
+std::shared_ptr<const SurfaceCurve> sphere_circle(double r, double theta) {
+  require(r > 0 && std::isfinite(r) && theta > 0 && theta < std::numbers::pi,
+          "sphere circle: the radius must be positive and the angle strictly between 0 and pi");
+  return std::make_shared<SphereCircle>(r, theta);
+}
+
+std::shared_ptr<const SurfaceCurve> iso_u_line(std::shared_ptr<const ParametricPatch> patch, double u) {
+  require(patch != nullptr && std::isfinite(u), "iso_u_line: a patch and a finite u are needed");
+  return std::make_shared<IsoLine>(std::move(patch), true, u);
+}
+
+std::shared_ptr<const SurfaceCurve> iso_v_line(std::shared_ptr<const ParametricPatch> patch, double v) {
+  require(patch != nullptr && std::isfinite(v), "iso_v_line: a patch and a finite v are needed");
+  return std::make_shared<IsoLine>(std::move(patch), false, v);
+}
+
+std::shared_ptr<const SurfaceCurve> airfoil_section(int naca, double chord, double span, double z) {
+  require(z >= 0 && z <= span, "airfoil section: the station must lie within the span");
+  return iso_v_line(wing_patch(naca, chord, span), z);
+}
+
+SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t, const std::array<Point2, 3>& params,
+                                   double range_factor) {
+  const detail::DoubleLine dl = detail::double_line(t, range_factor, "surface_circumcenter");
+  for (const Point2& q : params)
+    require(std::isfinite(q.x) && std::isfinite(q.y), "surface_circumcenter: a parameter is not finite");
+  SurfaceCenter out;
+  out.point = {NAN, NAN, NAN};
+  out.bound = INFINITY;
+  if (!dl.ok) return out;  // (a triangle too flat for doubles: no window can be formed)
+
+  // Newton in doubles on (u, v, s) from the parameters' mean and the triangle's plane.
+  const PatchDomain d = s.domain();
+  V3<double> w{(params[0].x + params[1].x + params[2].x) / 3, (params[0].y + params[1].y + params[2].y) / 3, 0.0};
+  const PatchJet<double> at_mean = s.jet(w[0], w[1]);
+  bool newton_ok = false;
+  for (int k = 0; k < 40; ++k) {
+    const PatchJet<double> j = s.jet(w[0], w[1]);
+    const M3<double> jac{{{j.pu[0], j.pv[0], -dl.n.x}, {j.pu[1], j.pv[1], -dl.n.y}, {j.pu[2], j.pv[2], -dl.n.z}}};
+    const V3<double> res{j.p[0] - dl.o.x - w[2] * dl.n.x, j.p[1] - dl.o.y - w[2] * dl.n.y, j.p[2] - dl.o.z - w[2] * dl.n.z};
+    const std::optional<M3<double>> y = inverse(jac);
+    if (!y) break;
+    double change = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double step = (*y)[i][0] * res[0] + (*y)[i][1] * res[1] + (*y)[i][2] * res[2];
+      w[i] -= step;
+      change = std::max(change, std::fabs(step) / (1 + std::fabs(w[i])));
+    }
+    ++out.iterations;
+    if (!(std::isfinite(w[0]) && std::isfinite(w[1]) && std::isfinite(w[2]))) break;
+    if (change <= 0x1p-50) {
+      newton_ok = true;
+      break;
+    }
+  }
+
+  // The window: the parameters' box grown by its extent plus 2 range_factor R / |P_u| (|P_v|).
+  const double R = dl.reach * std::hypot(dl.n.x, dl.n.y, dl.n.z);  // range_factor R
+  const double su = std::hypot(at_mean.pu[0], at_mean.pu[1], at_mean.pu[2]),
+               sv = std::hypot(at_mean.pv[0], at_mean.pv[1], at_mean.pv[2]);
+  const double umin = std::min({params[0].x, params[1].x, params[2].x}), umax = std::max({params[0].x, params[1].x, params[2].x});
+  const double vmin = std::min({params[0].y, params[1].y, params[2].y}), vmax = std::max({params[0].y, params[1].y, params[2].y});
+  const double gu = (umax - umin) + 2 * R / su, gv = (vmax - vmin) + 2 * R / sv;
+  const V3<double> lo{std::max(d.u0, umin - gu), std::max(d.v0, vmin - gv), -dl.reach};
+  const V3<double> hi{std::min(d.u1, umax + gu), std::min(d.v1, vmax + gv), dl.reach};
+  if (!(lo[0] < hi[0] && lo[1] < hi[1] && std::isfinite(gu) && std::isfinite(gv))) return out;
+  const V3<double> scale{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+
+  const detail::Line<Interval> il = detail::enclose_line<Interval>(t);
+  if (il.den.sign() == UncertainSign::positive) {
+    const PatchSystem<Interval> f{s, il};
+    const BoxRoots<Interval> r = find_patch_roots(f, window_of<Interval>(lo, hi), w, newton_ok, scale, 3000, 53);
+    if (r.found.size() >= 2 || !r.undecided) {
+      patch_answer(s, il, r, w, newton_ok, out);
+      return out;
+    }
+  }
+  if (!s.has_big_enclosures()) return out;
+  for (const int bits : retry_bits) {
+    const BigInterval::Precision scope(bits);
+    out.precision = bits;
+    const detail::Line<BigInterval> bl = detail::enclose_line<BigInterval>(t);
+    if (bl.den.sign() != UncertainSign::positive) continue;
+    const PatchSystem<BigInterval> f{s, bl};
+    const BoxRoots<BigInterval> r = find_patch_roots(f, window_of<BigInterval>(lo, hi), w, newton_ok, scale, 600, bits);
+    if (r.found.size() >= 2 || !r.undecided) {
+      patch_answer(s, bl, r, w, newton_ok, out);
+      return out;
+    }
+    if (r.capped) break;
+  }
+  return out;
+}
+
+// --- Solver 2 -----------------------------------------------------------------------------------------
+
+namespace {
+
+// h(s) = 2 C(s) . (q - p) + |p|^2 - |q|^2 and its slope 2 C'(s) . (q - p), p and q exact.
+template <class I>
+struct Equidistance {
+  const SurfaceCurve& c;
+  V3<I> qp;  // q - p
+  I k;       // |p|^2 - |q|^2
+  Equidistance(const SurfaceCurve& curve, const Point3& p, const Point3& q) : c(curve) {
+    qp = {I(q.x) - I(p.x), I(q.y) - I(p.y), I(q.z) - I(p.z)};
+    k = (square(I(p.x)) + square(I(p.y)) + square(I(p.z))) - (square(I(q.x)) + square(I(q.y)) + square(I(q.z)));
+  }
+  I value(const I& s) const {
+    const CurveJet<I> j = c.jet(s);
+    return I(2.0) * (j.p[0] * qp[0] + j.p[1] * qp[1] + j.p[2] * qp[2]) + k;
+  }
+  I slope(const I& s) const {
+    const CurveJet<I> j = c.jet(s);
+    return I(2.0) * (j.dp[0] * qp[0] + j.dp[1] * qp[1] + j.dp[2] * qp[2]);
+  }
+};
+
+// The answer from decided roots: the root nearest the middle of the range.
+template <class I>
+void curve_answer(const SurfaceCurve& c, const detail::Roots<I>& r, double mid, double newton, CurvePoint& out) {
+  if (r.found.empty()) {
+    out.status = CenterStatus::no_root;
+    return;
+  }
+  const I* best = &r.found.front();
+  const auto distance_to_mid = [&](const I& x) { return nearest(x - I(mid)); };
+  for (const I& f : r.found)
+    if (distance_to_mid(f) < distance_to_mid(*best)) best = &f;
+  const CurveJet<I> j = c.jet(*best);
+  const Interval box[3] = {outward(j.p[0]), outward(j.p[1]), outward(j.p[2])};
+  const Interval S = outward(*best);
+  double s = S.lo() / 2 + S.hi() / 2;
+  if (std::isfinite(newton) && S.contains(newton)) s = newton;
+  Point3 p = c.point(s);
+  if (!is_finite(p) || !box[0].contains(p.x) || !box[1].contains(p.y) || !box[2].contains(p.z))
+    p = {box[0].lo() / 2 + box[0].hi() / 2, box[1].lo() / 2 + box[1].hi() / 2, box[2].lo() / 2 + box[2].hi() / 2};
+  out.bound = norm_up(box[0].max_distance(p.x), box[1].max_distance(p.y), box[2].max_distance(p.z));
+  if (!std::isfinite(out.bound)) {
+    out.bound = INFINITY;
+    out.status = CenterStatus::uncertain;
+    return;
+  }
+  out.point = p;
+  out.s = s;
+  out.status = r.found.size() >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
+}
+
+}  // namespace
+
+CurvePoint equidistant_point(const SurfaceCurve& c, const Point3& p, const Point3& q, double sp, double sq) {
+  require(is_finite(p) && is_finite(q) && std::isfinite(sp) && std::isfinite(sq),
+          "equidistant_point: the points and parameters must be finite");
+  require(!(p == q), "equidistant_point: the two points are the same");
+  require(sp != sq, "equidistant_point: the two parameters are the same");
+  CurvePoint out;
+  out.point = {NAN, NAN, NAN};
+  out.bound = INFINITY;
+  const double lo = std::min(sp, sq), hi = std::max(sp, sq), mid = lo / 2 + hi / 2;
+  // Newton in doubles from the middle.
+  double s = mid;
+  const Vector3 qp = q - p;
+  const double k = dot(p - Point3{0, 0, 0}, p - Point3{0, 0, 0}) - dot(q - Point3{0, 0, 0}, q - Point3{0, 0, 0});
+  for (int i = 0; i < 60; ++i) {
+    const CurveJet<double> j = c.jet(s);
+    const double h = 2 * (j.p[0] * qp.x + j.p[1] * qp.y + j.p[2] * qp.z) + k;
+    const double dh = 2 * (j.dp[0] * qp.x + j.dp[1] * qp.y + j.dp[2] * qp.z);
+    const double step = h / dh;
+    if (!std::isfinite(step)) break;
+    s -= step;
+    ++out.iterations;
+    if (std::fabs(step) <= 0x1p-50 * std::max(std::fabs(s), hi - lo)) break;
+  }
+  if (!std::isfinite(s)) s = NAN;
+  {
+    const Equidistance<Interval> f(c, p, q);
+    const detail::Roots<Interval> r = detail::find_roots(f, Interval(lo, hi), s, (hi - lo) * 0x1p-40, 4000);
+    if (detail::decided(r)) {
+      curve_answer(c, r, mid, s, out);
+      return out;
+    }
+  }
+  if (!c.has_big_enclosures()) return out;
+  for (const int bits : retry_bits) {
+    const BigInterval::Precision scope(bits);
+    out.precision = bits;
+    const Equidistance<BigInterval> f(c, p, q);
+    const detail::Roots<BigInterval> r =
+        detail::find_roots(f, BigInterval(lo, hi), s, std::ldexp(hi - lo, 13 - bits), 1000);
+    if (detail::decided(r)) {
+      curve_answer(c, r, mid, s, out);
+      return out;
+    }
+    if (r.capped) break;
+  }
+  return out;
+}
+
+}  // namespace gq
