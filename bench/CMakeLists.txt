@@ -92,3 +92,11 @@ add_executable(gq_bench_stage_counters kernel_bench.cpp cases.cpp)
 gq_target_options(gq_bench_stage_counters)
 target_link_libraries(gq_bench_stage_counters PRIVATE gq::kernel_counted)
 target_compile_definitions(gq_bench_stage_counters PRIVATE GQ_BENCH_STAGE_COUNTERS=1)
+
+# gq_bench_surface: the certified surface circumcenter (gq::surface_circumcenter on implicit surfaces
+# and parametric patches) against plain double Newton on the same random triangles.
+#   cmake --build build-bench --target gq_bench_surface
+#   build-bench/bench/gq_bench_surface [--count 100000] [--reps 3] [--case NAME]
+add_executable(gq_bench_surface bench_surface.cpp)
+gq_target_options(gq_bench_surface)
+target_link_libraries(gq_bench_surface PRIVATE gq::kernel)

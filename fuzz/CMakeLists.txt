@@ -1,5 +1,7 @@
 # Fuzz targets: one per predicate, and one for the kernel's predicates and constructions, each
-# differential against the exact oracles of tests/support; one for the constrained Delaunay
+# differential against the exact oracles of tests/support; one for the certified surface
+# circumcenter on random expression surfaces (fuzz_surface: against the MPFR oracle of
+# tests/support/surface_oracle.hpp); one for the constrained Delaunay
 # triangulation (fuzz_cdt: validate() after every operation); one for the quality refinement
 # (fuzz_refine: gq::refine with a small Steiner budget, then validate(), the input vertices, the angle
 # bound checked exactly in GMP rationals, exemptions and the reasons for unrefined triangles); and
@@ -13,13 +15,14 @@
 #                       UndefinedBehaviorSanitizer, linked with a coverage-instrumented copy of the
 #                       predicates so that libFuzzer sees their branches. fuzz/campaign runs these.
 
-set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere fuzz_kernel fuzz_cdt fuzz_refine)
+set(GQ_FUZZ_TARGETS fuzz_orient2d fuzz_incircle fuzz_orient3d fuzz_insphere fuzz_kernel fuzz_surface fuzz_cdt fuzz_refine)
 if(TARGET gq_io)
   list(APPEND GQ_FUZZ_TARGETS fuzz_poly_reader)
 endif()
 # The library each target exercises (the kernel target needs the kernel, which brings the predicates;
 # the reader target needs gq_io, which brings the kernel).
 set(GQ_FUZZ_LIB_fuzz_kernel kernel)
+set(GQ_FUZZ_LIB_fuzz_surface kernel)
 set(GQ_FUZZ_LIB_fuzz_cdt mesher)
 set(GQ_FUZZ_LIB_fuzz_refine mesher)
 set(GQ_FUZZ_LIB_fuzz_poly_reader io)

@@ -15,7 +15,9 @@
 //      degrees, and it has a vertex on two different segments through that corner;
 //   5. unrefined triangles only where the budget ran out (within 2: a split in thirds adds two) or for
 //      edge_floor / not_representable / no_segment_split (the last only with split_segments = false),
-//      or angle_unreachable above 30 degrees for a triangle whose smallest angle is at least 30 (exact);
+//      or angle_unreachable above 30 degrees for a triangle whose smallest angle is at least 30 (exact),
+//      or crossing_rounding only when crossing vertices were rounded more than four times
+//      (report.roundings > 4: refine() refines what the first four roundings spoil);
 //   6. inserted + split_vertices - reroute_crossings <= max_steiner.
 // Any exception from build() other than gq::InputError, and any exception at all from rounding,
 // classification or refine(), is a finding.
@@ -84,6 +86,7 @@ const char* reason_name(gq::UnrefinedTriangle::Reason r) {
     case gq::UnrefinedTriangle::Reason::no_segment_split: return "no_segment_split";
     case gq::UnrefinedTriangle::Reason::not_representable: return "not_representable";
     case gq::UnrefinedTriangle::Reason::angle_unreachable: return "angle_unreachable";
+    case gq::UnrefinedTriangle::Reason::crossing_rounding: return "crossing_rounding";
   }
   return "?";
 }
@@ -399,13 +402,14 @@ void check_refined(const Case& k, const gq::Triangulation& tr, const gq::RefineR
     const bool ok = u.reason == Reason::edge_floor || u.reason == Reason::not_representable ||
                     (u.reason == Reason::no_segment_split && !q.split_segments) ||
                     (u.reason == Reason::steiner_budget && budget_hit) ||
+                    (u.reason == Reason::crossing_rounding && rep.roundings > 4) ||
                     (u.reason == Reason::angle_unreachable && q.min_angle > 30.0 &&
                      at_least_30_exact(tr.point(tr.vertex(3 * u.triangle)), tr.point(tr.vertex(3 * u.triangle + 1)),
                                        tr.point(tr.vertex(3 * u.triangle + 2))));
     if (!ok)
       fail(k, "a triangle left unrefined for no good reason",
            describe_triangle(tr, u.triangle) + ", reason " + reason_name(u.reason) + ", added " + std::to_string(added) +
-               " of " + std::to_string(q.max_steiner));
+               " of " + std::to_string(q.max_steiner) + ", roundings of crossings " + std::to_string(rep.roundings));
   }
 
   // 3. The angle bound on the rest.
@@ -518,10 +522,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (std::getenv("GQ_FUZZ_REFINE_PRINT") != nullptr) {  // describe the case (for reproducing findings)
     print_case(k);
     std::fprintf(stderr, "refined: %zu kept, %zu inserted, %zu split, %zu deleted, %zu exempt, %zu unrefined, %zu corners, "
-                 "smallest angle %g (all %g), h %a, min_edge %a, exact vertices left: %s\n",
+                 "smallest angle %g (all %g), h %a, min_edge %a, roundings of crossings %zu, exact vertices left: %s\n",
                  report.domain.kept, report.inserted, report.split_vertices, report.deleted, report.exempt.size(),
                  report.unrefined.size(), report.corners.size(), report.smallest_angle, report.smallest_angle_all, report.h,
-                 report.min_edge, tr.has_exact_vertices() ? "yes" : "no");
+                 report.min_edge, report.roundings, tr.has_exact_vertices() ? "yes" : "no");
   }
   check_refined(k, tr, report, vertices_before, live_before);
   return 0;

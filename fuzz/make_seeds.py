@@ -193,6 +193,20 @@ def refine_seeds(rng):
     return out
 
 
+# fuzz_surface (its own layout, see the header comment of fuzz_surface.cpp): an options byte (range
+# factor, ulp nudges), a size byte (2^-(b % 41)), then the bytes the surface generator reads.
+def surface_seeds(rng):
+    rnd = lambda k: bytes(rng.randrange(256) for _ in range(k))
+    out = {}
+    for size in (0, 3, 10, 20, 40):  # 1, 1/8, about 1e-3, 1e-6, 1e-12
+        out[f"size-2p-{size}"] = bytes([0, size]) + rnd(200)
+    out["range-quarter"] = bytes([4, 2]) + rnd(200)
+    out["range-16-size-half"] = bytes([7, 1]) + rnd(200)
+    out["nudged-size-2p-12"] = bytes([0x08, 12]) + rnd(240)
+    out["zeros"] = bytes([0, 10])  # every generator byte zero
+    return out
+
+
 def write_seeds(corpus, target, data_by_name):
     d = os.path.join(corpus, target)
     os.makedirs(d, exist_ok=True)
@@ -210,6 +224,7 @@ def main():
     for target, (dim, n) in TARGETS.items():
         write_seeds(corpus, target, seeds(dim, n, random.Random(target)))
     write_seeds(corpus, "fuzz_refine", refine_seeds(random.Random("fuzz_refine")))
+    write_seeds(corpus, "fuzz_surface", surface_seeds(random.Random("fuzz_surface")))
 
 
 if __name__ == "__main__":

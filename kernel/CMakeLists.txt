@@ -22,6 +22,9 @@ function(gq_add_kernel_library target counting)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   gq_target_options(${target})
   gq_exact_fp(${target})
+  # The certified surface solvers switch the rounding mode upward for their fast path
+  # (src/detail/upward.hpp): no floating-point operation may be folded or moved across the switch.
+  target_compile_options(${target} PRIVATE -frounding-math)
 endfunction()
 
 if(GQ_STAGE_COUNTERS)

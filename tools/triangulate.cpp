@@ -260,12 +260,14 @@ std::string format_number(double x) {
 }
 
 std::string unrefined_summary(const RefineReport& r) {
-  std::size_t n[5] = {};
+  constexpr int reasons = 6;  // the UnrefinedTriangle::Reason enumerators, in order
+  std::size_t n[reasons] = {};
   for (const auto& u : r.unrefined) ++n[static_cast<int>(u.reason)];
-  static const char* names[5] = {"Steiner point budget", "edge length floor", "no Steiner points on segments",
-                                 "point not representable", "angle bound (refinement would run away)"};
+  static const char* names[reasons] = {"Steiner point budget", "edge length floor", "no Steiner points on segments",
+                                       "point not representable", "angle bound (refinement would run away)",
+                                       "rounding of segment crossings"};
   std::string out;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < reasons; ++i) {
     if (n[i] == 0) continue;
     if (!out.empty()) out += ", ";
     out += std::to_string(n[i]) + " by the " + names[i];
@@ -278,7 +280,9 @@ void print_refinement(std::ostream& os, const RefineReport& r, const io::MeshDat
   os << "\n  Refinement (Chew's Algorithm A):\n"
      << "    Circumcenters inserted: " << r.inserted << "\n"
      << "    Vertices added on segments: " << r.split_vertices;
-  if (r.reroute_crossings > 0) os << " (" << r.reroute_crossings << " of them crossings of rerouted segments)";
+  if (r.reroute_crossings > 0)
+    os << " (" << r.reroute_crossings << " of them crossings of rerouted segments, rounded to doubles in " << r.roundings
+       << (r.roundings == 1 ? " round)" : " rounds)");
   os << "\n"
      << "    Circumcenters deleted near new segment vertices: " << r.deleted << "\n";
   if (r.coarsened > 0) os << "    Free vertices removed by coarsening: " << r.coarsened << "\n";

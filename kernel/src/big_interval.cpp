@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include "detail/interval_functions.hpp"
+
 namespace gq {
 
 namespace {
@@ -436,12 +438,6 @@ BigInterval hull(const BigInterval& a, const BigInterval& b) {
   return r;
 }
 
-BigInterval ipow(const BigInterval& a, int n) {
-  if (n == 0) return BigInterval(1.0);
-  if (n < 0) return BigInterval(1.0) / ipow(a, -n);
-  if (n == 1) return a;
-  const BigInterval even = square(ipow(a, n / 2));
-  return n % 2 == 0 ? even : even * a;
-}
+BigInterval ipow(const BigInterval& a, int n) { return detail::power_by_squaring(a, n); }
 
 }  // namespace gq

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "detail/interval_functions.hpp"
+#include "detail/upward.hpp"
 
 namespace gq {
 
@@ -97,15 +98,23 @@ class Parser {
     if (!eat('^')) return;
     const std::size_t before = out_.size();
     unary();
-    // An integer constant exponent: repeated multiplication (defined for every base).
+    if (!integer_power(before)) emit(Kind::pow);
+  }
+  // An integer constant exponent (2, -2, (-2)) just emitted after position `before`: repeated
+  // multiplication instead, defined for every base. Returns whether it was.
+  bool integer_power(std::size_t before) {
+    double n = 0;
     if (out_.size() == before + 1 && out_.back().kind == Kind::constant) {
-      const double n = out_.back().number;
-      if (n == std::nearbyint(n) && std::fabs(n) <= 1024) {
-        out_.back() = {Kind::ipow, n};
-        return;
-      }
+      n = out_.back().number;
+    } else if (out_.size() == before + 2 && out_[before].kind == Kind::constant && out_.back().kind == Kind::neg) {
+      n = -out_[before].number;
+    } else {
+      return false;
     }
-    emit(Kind::pow);
+    if (!(n == std::nearbyint(n) && std::fabs(n) <= 1024)) return false;
+    out_.resize(before);
+    emit(Kind::ipow, n);
+    return true;
   }
   void atom() {
     skip();
@@ -142,8 +151,10 @@ class Parser {
           if (!eat('(')) fail("'(' after " + std::string(name));
           sum();
           if (!eat(',')) fail("',' (" + std::string(name) + " takes two arguments)");
+          const std::size_t before = out_.size();
           sum();
           if (!eat(')')) fail("')'");
+          if (kind == Kind::pow && integer_power(before)) return;  // pow(x, 2) as x^2
           return emit(kind);
         }
       i_ = start;
@@ -187,14 +198,7 @@ using detail::ilog;
 using detail::isin;
 using detail::isqrt;
 using detail::widen;
-Interval ipow(const Interval& a, int n) {
-  if (n == 0) return Interval(1.0);
-  if (n < 0) return Interval(1.0) / ipow(a, -n);
-  if (n == 1) return a;
-  const Interval half = ipow(a, n / 2);
-  const Interval even = square(half);
-  return n % 2 == 0 ? even : even * a;
-}
+Interval ipow(const Interval& a, int n) { return detail::power_by_squaring(a, n); }
 Interval fpow(const Interval& a, const Interval& b) { return iexp(b * ilog(a)); }
 // tan over [lo, hi]: increasing between its poles at pi/2 + k pi; the whole line across one.
 Interval itan(const Interval& a) {
@@ -301,6 +305,39 @@ double pi_of(double) { return std::numbers::pi; }
 double e_of(double) { return std::numbers::e; }
 Interval pi_of(const Interval&) { return widen(std::numbers::pi, std::numbers::pi); }
 Interval e_of(const Interval&) { return widen(std::numbers::e, std::numbers::e); }
+
+// Up (detail/upward.hpp: the rounding mode is upward while these run): + - * / square sqrt abs min
+// max with the hardware's upward rounding; the rest through gq::Interval's versions with rounding
+// to nearest (the exact conversions keep the enclosures).
+using detail::Up;
+Up from_constant(double v, const Up&) { return Up(v); }
+Up ipow(const Up& a, int n) { return detail::power_by_squaring(a, n); }
+using detail::in_nearest;
+Up fpow(const Up& a, const Up& b) {
+  const detail::RoundNearest nearest;
+  return Up(fpow(a.interval(), b.interval()));
+}
+Up dsqrt(const Up& a) { return a.lo() < 0 ? Up::whole() : sqrt(a); }
+Up dsin(const Up& a) { return in_nearest(isin, a); }
+Up dcos(const Up& a) { return in_nearest(icos, a); }
+Up dexp(const Up& a) { return in_nearest(iexp, a); }
+Up dlog(const Up& a) { return in_nearest(ilog, a); }
+Up dabs(const Up& a) { return abs(a); }
+Up dtan(const Up& a) { return in_nearest(itan, a); }
+Up dfloor(const Up& a) { return in_nearest(ifloor, a); }
+Up dceil(const Up& a) { return in_nearest(iceil, a); }
+Up dmin(const Up& a, const Up& b) { return min(a, b); }
+Up dmax(const Up& a, const Up& b) { return max(a, b); }
+Up dhypot(const Up& a, const Up& b) { return sqrt(square(a) + square(b)); }
+Up step_slope(const Up& a) {
+  const Interval s = step_slope(a.interval());  // (comparisons only: no rounding)
+  return Up(s);
+}
+int choice(const Up& a, const Up& b, bool minimum) { return choice(a.interval(), b.interval(), minimum); }
+Up hull_of(const Up& a, const Up& b) { return hull(a, b); }
+Up dsign(const Up& a) { return Up(dsign(a.interval())); }
+Up pi_of(const Up&) { return Up(pi_of(Interval())); }
+Up e_of(const Up&) { return Up(e_of(Interval())); }
 
 // Forward-mode dual numbers over T: a value and its three partial derivatives.
 template <class T>
@@ -513,17 +550,40 @@ std::array<BigInterval, 3> Expression::gradient(const BigIntervalBox3& b) const 
   return {r.d[0], r.d[1], r.d[2]};
 }
 
+namespace {
+
+// The surface of an expression: every evaluation the solvers use, the fast path's included.
+class ExpressionSurface final : public ImplicitSurface, public detail::UpwardSurface {
+ public:
+  explicit ExpressionSurface(Expression f) : f_(std::move(f)), name_("implicit(\"" + f_.text() + "\")") {}
+  double value(const Point3& p) const override { return f_.value(p); }
+  Vector3 gradient(const Point3& p) const override { return f_.gradient(p); }
+  Interval value(const IntervalBox3& b) const override { return f_.value(b); }
+  std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return f_.gradient(b); }
+  bool has_big_enclosures() const override { return true; }
+  BigInterval value(const BigIntervalBox3& b) const override { return f_.value(b); }
+  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return f_.gradient(b); }
+  Up up_value(const IBox3<Up>& b) const override {
+    const Up v[3] = {b.x, b.y, b.z};
+    return run(f_.program(), v);
+  }
+  std::array<Up, 3> up_gradient(const IBox3<Up>& b) const override {
+    const Up one(1.0), zero(0.0);
+    const Dual<Up> v[3] = {make(b.x, one, zero, zero), make(b.y, zero, one, zero), make(b.z, zero, zero, one)};
+    const Dual<Up> r = run(f_.program(), v);
+    return {r.d[0], r.d[1], r.d[2]};
+  }
+  std::string describe() const override { return name_; }
+
+ private:
+  Expression f_;
+  std::string name_;
+};
+
+}  // namespace
+
 std::shared_ptr<const ImplicitSurface> expression_surface(std::string_view text) {
-  const auto f = std::make_shared<const Expression>(Expression::parse(text));
-  ImplicitCallables c;
-  c.value = [f](const Point3& p) { return f->value(p); };
-  c.gradient = [f](const Point3& p) { return f->gradient(p); };
-  c.value_box = [f](const IntervalBox3& b) { return f->value(b); };
-  c.gradient_box = [f](const IntervalBox3& b) { return f->gradient(b); };
-  c.value_big = [f](const BigIntervalBox3& b) { return f->value(b); };
-  c.gradient_big = [f](const BigIntervalBox3& b) { return f->gradient(b); };
-  c.name = "implicit(\"" + f->text() + "\")";
-  return implicit_surface(std::move(c));
+  return std::make_shared<ExpressionSurface>(Expression::parse(text));
 }
 
 }  // namespace gq

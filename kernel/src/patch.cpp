@@ -33,6 +33,7 @@
 #include "detail/interval_face.hpp"
 #include "detail/interval_functions.hpp"
 #include "detail/root_search.hpp"
+#include "detail/upward.hpp"
 
 namespace gq {
 
@@ -68,24 +69,42 @@ BigInterval fcos(const BigInterval& x) { return cos(x); }
 BigInterval fsqrt(const BigInterval& x) { return sqrt(x); }
 BigInterval fabs_of(const BigInterval& x) { return abs(x); }
 
+using detail::Up;
+Up fsin(const Up& x) { return detail::up_sin(x); }
+Up fcos(const Up& x) { return detail::up_cos(x); }
+Up fsqrt(const Up& x) { return x.lo() < 0 ? Up::whole() : sqrt(x); }
+Up fabs_of(const Up& x) { return abs(x); }
+
+// A patch that also evaluates with the rounding mode upward (the built-in ones): the fast path.
+class UpwardPatch {
+ public:
+  virtual PatchJet<Up> up_jet(const Up& u, const Up& v) const = 0;
+
+ protected:
+  ~UpwardPatch() = default;
+};
+
 // Which side of p the number x is on: -1 below, +1 at or above, 0 both (an interval across p).
 int side(double x, double p) { return x < p ? -1 : 1; }
 int side(const Interval& x, double p) { return x.hi() < p ? -1 : x.lo() >= p ? 1 : 0; }
 int side(const BigInterval& x, double p) { return side(x.to_interval(), p); }
+int side(const Up& x, double p) { return side(x.interval(), p); }
 double join(double a, double) { return a; }
 Interval join(const Interval& a, const Interval& b) { return hull(a, b); }
 BigInterval join(const BigInterval& a, const BigInterval& b) { return hull(a, b); }
+Up join(const Up& a, const Up& b) { return hull(a, b); }
 
 // --- The patches -------------------------------------------------------------------------------------
 
-class Cylinder final : public ParametricPatch {
+class Cylinder final : public ParametricPatch, public UpwardPatch {
  public:
   Cylinder(double r, double h) : r_(r), h_(h) {}
   PatchJet<double> jet(double u, double v) const override { return jet_of(u, v); }
   PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
   bool has_big_enclosures() const override { return true; }
   PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
-  PatchDomain domain() const override { return {0, 2 * std::numbers::pi, 0, h_}; }
+  PatchJet<Up> up_jet(const Up& u, const Up& v) const override { return jet_of(u, v); }
+  PatchDomain domain() const override { return {0, 2 * std::numbers::pi, 0, h_, true, false}; }
   std::string describe() const override { return "cylinder(" + number(r_) + "," + number(h_) + ")"; }
 
  private:
@@ -97,13 +116,14 @@ class Cylinder final : public ParametricPatch {
   double r_, h_;
 };
 
-class TorusPatch final : public ParametricPatch {
+class TorusPatch final : public ParametricPatch, public UpwardPatch {
  public:
   TorusPatch(double big, double small, PatchDomain d) : big_(big), small_(small), d_(d) {}
   PatchJet<double> jet(double u, double v) const override { return jet_of(u, v); }
   PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
   bool has_big_enclosures() const override { return true; }
   PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
+  PatchJet<Up> up_jet(const Up& u, const Up& v) const override { return jet_of(u, v); }
   PatchDomain domain() const override { return d_; }
   std::string describe() const override { return "torus_patch(" + number(big_) + "," + number(small_) + ")"; }
 
@@ -126,7 +146,7 @@ class TorusPatch final : public ParametricPatch {
 //   x = xi - ts sin(theta),  y = yc + ts cos(theta),  tan(theta) = g,
 // and their derivatives in u by the chain rule (d(u|u|)/du = 2|u|). The camber is piecewise at
 // xi = p (two parabolas meeting with equal slope); an interval across p takes both pieces' hull.
-class Wing final : public ParametricPatch {
+class Wing final : public ParametricPatch, public UpwardPatch {
  public:
   Wing(int naca, double chord, double span)
       : naca_(naca), m_((naca / 1000) / 100.0), p_(((naca / 100) % 10) / 10.0), t_((naca % 100) / 100.0),
@@ -135,6 +155,7 @@ class Wing final : public ParametricPatch {
   PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
   bool has_big_enclosures() const override { return true; }
   PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
+  PatchJet<Up> up_jet(const Up& u, const Up& v) const override { return jet_of(u, v); }
   PatchDomain domain() const override { return {-1, 1, 0, span_}; }
   std::string describe() const override {
     char code[8];
@@ -264,18 +285,28 @@ std::optional<M3<double>> inverse(const M3<double>& a) {
   return c;
 }
 
+// The patch's jet over I: the virtual jet() for double, Interval and BigInterval, and the
+// internal upward-rounding one for Up (the built-in patches).
+template <class I>
+PatchJet<I> patch_jet(const ParametricPatch& p, const I& u, const I& v) {
+  return p.jet(u, v);
+}
+PatchJet<detail::Up> patch_jet(const ParametricPatch& p, const detail::Up& u, const detail::Up& v) {
+  return dynamic_cast<const UpwardPatch&>(p).up_jet(u, v);
+}
+
 // The patch system's residual and Jacobian over the box w = (u, v, s), for the line l.
 template <class I>
 struct PatchSystem {
   const ParametricPatch& patch;
   const detail::Line<I>& line;
   V3<I> residual(const V3<I>& w) const {
-    const PatchJet<I> j = patch.jet(w[0], w[1]);
+    const PatchJet<I> j = patch_jet(patch, w[0], w[1]);
     return {j.p[0] - line.o.x - w[2] * line.n.x, j.p[1] - line.o.y - w[2] * line.n.y,
             j.p[2] - line.o.z - w[2] * line.n.z};
   }
   M3<I> jacobian(const V3<I>& w) const {
-    const PatchJet<I> j = patch.jet(w[0], w[1]);
+    const PatchJet<I> j = patch_jet(patch, w[0], w[1]);
     const I zero(0.0);
     return {{{j.pu[0], j.pv[0], zero - line.n.x}, {j.pu[1], j.pv[1], zero - line.n.y}, {j.pu[2], j.pv[2], zero - line.n.z}}};
   }
@@ -305,14 +336,18 @@ M3<I> defect(const M3<double>& y, const M3<I>& jac) {
   return e;
 }
 
+// The infinity norm of D^-1 E D, rounded up, D = diag(d) (d > 0): the unknowns measured in units of
+// d, so that the test does not depend on their scales (t is in units of 1 / |n|, which may be
+// 1e12 times u's). I - D^-1 Y J D = D^-1 (I - Y J) D, so a norm below 1 still proves every
+// matrix of J regular.
 template <class I>
-double norm_inf_up(const M3<I>& e) {
+double norm_inf_up(const M3<I>& e, const V3<double>& d) {
   double best = 0;
-  for (const auto& row : e) {
+  for (std::size_t i = 0; i < 3; ++i) {
     Interval sum(0.0);
-    for (const I& x : row) {
-      const Interval o = outward(x);
-      sum = sum + Interval(std::max(std::fabs(o.lo()), std::fabs(o.hi())));
+    for (std::size_t j = 0; j < 3; ++j) {
+      const Interval o = outward(e[i][j]);
+      sum = sum + Interval(std::max(std::fabs(o.lo()), std::fabs(o.hi()))) * Interval(d[j]) / Interval(d[i]);
     }
     best = std::max(best, sum.hi());
   }
@@ -365,7 +400,12 @@ template <class I>
 bool one_to_one(const PatchSystem<I>& f, const V3<I>& w) {
   const M3<I> jac = f.jacobian(w);
   const std::optional<M3<double>> y = inverse(middle_matrix(jac));
-  return y && norm_inf_up(defect(*y, jac)) < 1.0;
+  V3<double> d;
+  for (std::size_t i = 0; i < 3; ++i) {
+    d[i] = width_of(w[i]);
+    if (!(d[i] > 0 && std::isfinite(d[i]))) return false;
+  }
+  return y && norm_inf_up(defect(*y, jac), d) < 1.0;
 }
 
 enum class BoxVerdict { none, one, unknown };
@@ -409,6 +449,8 @@ struct BoxRoots {
   std::vector<V3<I>> found;
   bool undecided = false;
   bool capped = false;
+  double undecided_nearest = INFINITY;  // as in detail::Roots
+  double best_far = INFINITY;
 };
 
 // The roots in the window: the fast path (the window one-to-one, Krawczyk next to Newton's
@@ -423,24 +465,44 @@ BoxRoots<I> find_patch_roots(const PatchSystem<I>& f, const V3<I>& window, const
     return true;
   };
   if (newton_ok && in_window(newton) && one_to_one(f, window)) {
+    // One Krawczyk step on a small box about Newton's point proves the root when K lies strictly
+    // inside the box (and K is then about as tight as F's enclosure at the point).
     double k = 0x1p-40;
-    for (int step = 0; step < 10 && r.found.empty(); ++step, k *= 64) {
+    for (int step = 0; step < 10; ++step, k *= 64) {
       V3<I> near;
       for (std::size_t i = 0; i < 3; ++i) near[i] = padded(I(newton[i]), k * scale[i], window[i]);
-      V3<I> root;
-      if (classify_box(f, near, root) == BoxVerdict::one && box_inside(root, window)) r.found.push_back(root);
+      const std::optional<V3<I>> kw = krawczyk(f, near);
+      if (!kw) break;
+      if (box_inside(*kw, near)) {
+        r.found.push_back(*kw);
+        r.best_far = detail::far_from((*kw)[2], 0.0);
+        return r;
+      }
     }
-    if (!r.found.empty()) return r;
   }
+  // Nearest to the triangle's plane (|t| smallest) first; with two roots found, boxes farther than
+  // the nearest root are not examined (as in detail::find_roots).
   std::vector<V3<I>> todo{window};
   const double narrowest = std::ldexp(1.0, bits <= 53 ? -40 : 13 - bits);
-  for (std::size_t boxes = 0; !todo.empty() && r.found.size() < 2; ++boxes) {
+  std::size_t best = 0;
+  for (std::size_t boxes = 0; !todo.empty(); ++boxes) {
+    std::size_t next = 0;
+    double key = INFINITY;
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      const double k = detail::near_to(todo[i][2], 0.0);
+      if (k < key || i == 0) {
+        key = k;
+        next = i;
+      }
+    }
+    if (r.found.size() >= 2 && key > r.best_far) break;
     if (boxes > max_boxes) {
       r.undecided = r.capped = true;
+      r.undecided_nearest = std::min(r.undecided_nearest, key);
       break;
     }
-    const V3<I> box = std::move(todo.back());
-    todo.pop_back();
+    const V3<I> box = std::move(todo[next]);
+    todo.erase(todo.begin() + static_cast<std::ptrdiff_t>(next));
     V3<I> wide;
     for (std::size_t i = 0; i < 3; ++i) wide[i] = padded(box[i], width_of(box[i]) / 64, window[i]);
     V3<I> root;
@@ -451,12 +513,18 @@ BoxRoots<I> find_patch_roots(const PatchSystem<I>& f, const V3<I>& window, const
       for (V3<I>& k : r.found)
         if (box_overlap(k, root)) {
           known = true;
-          if (one_to_one(f, box_hull(k, root)))
+          if (one_to_one(f, box_hull(k, root))) {
             k = box_common(k, root);
-          else
+          } else {
             r.undecided = true;
+            r.undecided_nearest = std::min(r.undecided_nearest, detail::near_to(root[2], 0.0));
+          }
         }
       if (!known) r.found.push_back(root);
+      for (std::size_t i = 0; i < r.found.size(); ++i)
+        if (best >= r.found.size() || detail::near_to(r.found[i][2], 0.0) < detail::near_to(r.found[best][2], 0.0))
+          best = i;
+      r.best_far = detail::far_from(r.found[best][2], 0.0);
       continue;
     }
     // Split the side widest relative to the window.
@@ -472,6 +540,7 @@ BoxRoots<I> find_patch_roots(const PatchSystem<I>& f, const V3<I>& window, const
     I left, right;
     if (widest <= narrowest || !halves(box[side_i], left, right)) {
       r.undecided = true;
+      r.undecided_nearest = std::min(r.undecided_nearest, key);
       continue;
     }
     V3<I> a = box, b = box;
@@ -483,31 +552,11 @@ BoxRoots<I> find_patch_roots(const PatchSystem<I>& f, const V3<I>& window, const
   return r;
 }
 
-// The answer from decided roots: the one nearest the triangle's plane (smallest |s|).
-template <class I>
-void patch_answer(const ParametricPatch& patch, const detail::Line<I>& l, const BoxRoots<I>& r,
-                  const V3<double>& newton, bool newton_ok, SurfaceCenter& out) {
-  if (r.found.empty()) {
-    out.status = CenterStatus::no_root;
-    return;
-  }
-  const V3<I>* best = &r.found.front();
-  for (const V3<I>& f : r.found)
-    if (nearest(f[2]) < nearest((*best)[2])) best = &f;
-  // The center is in o + S n and in P(U, V): their common part.
-  const IBox3<I> on_line = detail::along(l, (*best)[2]);
-  const PatchJet<I> j = patch.jet((*best)[0], (*best)[1]);
-  const I* line_c[3] = {&on_line.x, &on_line.y, &on_line.z};
-  Interval box[3];
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Interval a = outward(*line_c[i]), b = outward(j.p[static_cast<std::size_t>(i)]);
-    if (!overlap(a, b)) {
-      out.status = CenterStatus::uncertain;
-      return;
-    }
-    box[i] = common(a, b);
-  }
-  const Interval U = outward((*best)[0]), V = outward((*best)[1]), S = outward((*best)[2]);
+// The answer from a proven root enclosure (U, V, S) and the center's box (the common part of
+// o + S n and P(U, V)), `roots` roots in all.
+void patch_answer_from(const ParametricPatch& patch, const Interval box[3], const Interval& U, const Interval& V,
+                       const Interval& S, std::size_t roots, const V3<double>& newton, bool newton_ok,
+                       SurfaceCenter& out) {
   Point3 p{NAN, NAN, NAN};
   Point2 uv{U.lo() / 2 + U.hi() / 2, V.lo() / 2 + V.hi() / 2};
   double s = S.lo() / 2 + S.hi() / 2;
@@ -527,7 +576,70 @@ void patch_answer(const ParametricPatch& patch, const detail::Line<I>& l, const 
   out.point = p;
   out.parameters = uv;
   out.t = s;
-  out.status = r.found.size() >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
+  out.status = roots >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
+}
+
+// The center's box from a root enclosure: the common part of o + S n and P(U, V) (false: they
+// do not meet, which rounding cannot cause; nothing is claimed then).
+template <class I>
+bool center_box(const ParametricPatch& patch, const detail::Line<I>& l, const V3<I>& root, Interval box[3]) {
+  const IBox3<I> on_line = detail::along(l, root[2]);
+  const PatchJet<I> j = patch_jet(patch, root[0], root[1]);
+  const I* line_c[3] = {&on_line.x, &on_line.y, &on_line.z};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Interval a = outward(*line_c[i]), b = outward(j.p[i]);
+    if (!overlap(a, b)) return false;
+    box[i] = common(a, b);
+  }
+  return true;
+}
+
+// The answer from decided roots: the one nearest the triangle's plane (smallest |s|).
+template <class I>
+void patch_answer(const ParametricPatch& patch, const detail::Line<I>& l, const BoxRoots<I>& r,
+                  const V3<double>& newton, bool newton_ok, SurfaceCenter& out) {
+  if (r.found.empty()) {
+    out.status = CenterStatus::no_root;
+    return;
+  }
+  const V3<I>* best = &r.found.front();
+  for (const V3<I>& f : r.found)
+    if (nearest(f[2]) < nearest((*best)[2])) best = &f;
+  Interval box[3];
+  if (!center_box(patch, l, *best, box)) {
+    out.status = CenterStatus::uncertain;
+    return;
+  }
+  patch_answer_from(patch, box, outward((*best)[0]), outward((*best)[1]), outward((*best)[2]), r.found.size(), newton,
+                    newton_ok, out);
+}
+
+// The fast path, with the rounding mode upward (detail/upward.hpp): the window one-to-one (a
+// regular Jacobian enclosure over it), then one Krawczyk step on a small box about Newton's point
+// strictly inside that box. Writes the center's box and the root's enclosure (exact conversions);
+// false leaves it to the general search.
+bool fast_patch_proof(const ParametricPatch& s, const Triangle3& t, const V3<double>& lo, const V3<double>& hi,
+                      const V3<double>& newton, const V3<double>& scale, Interval box[3], Interval root[3]) {
+  const detail::RoundUpward upward;
+  const detail::Line<Up> l = detail::enclose_line<Up>(t);
+  if (l.den.sign() != UncertainSign::positive) return false;
+  const PatchSystem<Up> f{s, l};
+  const V3<Up> window{Up(lo[0], hi[0]), Up(lo[1], hi[1]), Up(lo[2], hi[2])};
+  if (!one_to_one(f, window)) return false;
+  double k = 0x1p-40;
+  for (int step = 0; step < 10; ++step, k *= 64) {
+    V3<Up> near;
+    for (std::size_t i = 0; i < 3; ++i)  // newton -+ k scale within the window
+      near[i] = Up(std::max(lo[i], -((-newton[i]) + k * scale[i])), std::min(hi[i], newton[i] + k * scale[i]));
+    const std::optional<V3<Up>> kw = krawczyk(f, near);
+    if (!kw) return false;
+    if (box_inside(*kw, near)) {
+      if (!center_box(s, l, *kw, box)) return false;
+      for (std::size_t i = 0; i < 3; ++i) root[i] = (*kw)[i].interval();
+      return true;
+    }
+  }
+  return false;
 }
 
 template <class I>
@@ -563,6 +675,9 @@ std::shared_ptr<const ParametricPatch> torus_patch(double R, double r, PatchDoma
   require(d.u0 < d.u1 && d.v0 < d.v1 && std::isfinite(d.u0) && std::isfinite(d.u1) && std::isfinite(d.v0) &&
               std::isfinite(d.v1),
           "torus_patch: the parameter rectangle must be finite and not empty");
+  const double turn = 2 * std::numbers::pi;
+  if (d.u1 - d.u0 >= turn) d.u_periodic = true;
+  if (d.v1 - d.v0 >= turn) d.v_periodic = true;
   return std::make_shared<TorusPatch>(R, r, d);
 }
 
@@ -604,13 +719,17 @@ SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t,
   SurfaceCenter out;
   out.point = {NAN, NAN, NAN};
   out.bound = INFINITY;
-  if (!dl.ok) return out;  // (a triangle too flat for doubles: no window can be formed)
+  if (!dl.ok) {  // (a triangle too flat for doubles: no window can be formed)
+    detail::require_not_collinear(t, "surface_circumcenter");
+    return out;
+  }
 
   // Newton in doubles on (u, v, s) from the parameters' mean and the triangle's plane.
   const PatchDomain d = s.domain();
   V3<double> w{(params[0].x + params[1].x + params[2].x) / 3, (params[0].y + params[1].y + params[2].y) / 3, 0.0};
   const PatchJet<double> at_mean = s.jet(w[0], w[1]);
   bool newton_ok = false;
+  double last = INFINITY;
   for (int k = 0; k < 40; ++k) {
     const PatchJet<double> j = s.jet(w[0], w[1]);
     const M3<double> jac{{{j.pu[0], j.pv[0], -dl.n.x}, {j.pu[1], j.pv[1], -dl.n.y}, {j.pu[2], j.pv[2], -dl.n.z}}};
@@ -625,29 +744,45 @@ SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t,
     }
     ++out.iterations;
     if (!(std::isfinite(w[0]) && std::isfinite(w[1]) && std::isfinite(w[2]))) break;
-    if (change <= 0x1p-50) {
+    // Converged: the steps at the rounding, or no longer shrinking (rounding noise).
+    if (change <= 0x1p-50 || (k >= 3 && change > 0.5 * last)) {
       newton_ok = true;
       break;
     }
+    last = change;
   }
 
-  // The window: the parameters' box grown by its extent plus 2 range_factor R / |P_u| (|P_v|).
+  // The window: the parameters' box grown by its extent plus range_factor R / |P_u| (|P_v|).
   const double R = dl.reach * std::hypot(dl.n.x, dl.n.y, dl.n.z);  // range_factor R
   const double su = std::hypot(at_mean.pu[0], at_mean.pu[1], at_mean.pu[2]),
                sv = std::hypot(at_mean.pv[0], at_mean.pv[1], at_mean.pv[2]);
   const double umin = std::min({params[0].x, params[1].x, params[2].x}), umax = std::max({params[0].x, params[1].x, params[2].x});
   const double vmin = std::min({params[0].y, params[1].y, params[2].y}), vmax = std::max({params[0].y, params[1].y, params[2].y});
-  const double gu = (umax - umin) + 2 * R / su, gv = (vmax - vmin) + 2 * R / sv;
-  const V3<double> lo{std::max(d.u0, umin - gu), std::max(d.v0, vmin - gv), -dl.reach};
-  const V3<double> hi{std::min(d.u1, umax + gu), std::min(d.v1, vmax + gv), dl.reach};
+  const double gu = (umax - umin) + R / su, gv = (vmax - vmin) + R / sv;
+  const V3<double> lo{d.u_periodic ? umin - gu : std::max(d.u0, umin - gu),
+                      d.v_periodic ? vmin - gv : std::max(d.v0, vmin - gv), -dl.reach};
+  const V3<double> hi{d.u_periodic ? umax + gu : std::min(d.u1, umax + gu),
+                      d.v_periodic ? vmax + gv : std::min(d.v1, vmax + gv), dl.reach};
   if (!(lo[0] < hi[0] && lo[1] < hi[1] && std::isfinite(gu) && std::isfinite(gv))) return out;
   const V3<double> scale{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
 
+  // The fast path (the built-in patches evaluate with the rounding mode upward).
+  if (newton_ok && dynamic_cast<const UpwardPatch*>(&s) != nullptr) {
+    bool in_window = true;
+    for (std::size_t i = 0; i < 3; ++i) in_window = in_window && lo[i] <= w[i] && w[i] <= hi[i];
+    Interval box[3], root[3];
+    if (in_window && fast_patch_proof(s, t, lo, hi, w, scale, box, root)) {
+      patch_answer_from(s, box, root[0], root[1], root[2], 1, w, newton_ok, out);
+      return out;
+    }
+  }
+
   const detail::Line<Interval> il = detail::enclose_line<Interval>(t);
+  if (il.den.sign() != UncertainSign::positive) detail::require_not_collinear(t, "surface_circumcenter");
   if (il.den.sign() == UncertainSign::positive) {
     const PatchSystem<Interval> f{s, il};
     const BoxRoots<Interval> r = find_patch_roots(f, window_of<Interval>(lo, hi), w, newton_ok, scale, 3000, 53);
-    if (r.found.size() >= 2 || !r.undecided) {
+    if (r.found.size() >= 2 ? r.undecided_nearest > r.best_far : !r.undecided) {
       patch_answer(s, il, r, w, newton_ok, out);
       return out;
     }
@@ -660,7 +795,7 @@ SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t,
     if (bl.den.sign() != UncertainSign::positive) continue;
     const PatchSystem<BigInterval> f{s, bl};
     const BoxRoots<BigInterval> r = find_patch_roots(f, window_of<BigInterval>(lo, hi), w, newton_ok, scale, 600, bits);
-    if (r.found.size() >= 2 || !r.undecided) {
+    if (r.found.size() >= 2 ? r.undecided_nearest > r.best_far : !r.undecided) {
       patch_answer(s, bl, r, w, newton_ok, out);
       return out;
     }
@@ -751,7 +886,7 @@ CurvePoint equidistant_point(const SurfaceCurve& c, const Point3& p, const Point
   if (!std::isfinite(s)) s = NAN;
   {
     const Equidistance<Interval> f(c, p, q);
-    const detail::Roots<Interval> r = detail::find_roots(f, Interval(lo, hi), s, (hi - lo) * 0x1p-40, 4000);
+    const detail::Roots<Interval> r = detail::find_roots(f, Interval(lo, hi), s, (hi - lo) * 0x1p-40, 4000, mid);
     if (detail::decided(r)) {
       curve_answer(c, r, mid, s, out);
       return out;
@@ -763,7 +898,7 @@ CurvePoint equidistant_point(const SurfaceCurve& c, const Point3& p, const Point
     out.precision = bits;
     const Equidistance<BigInterval> f(c, p, q);
     const detail::Roots<BigInterval> r =
-        detail::find_roots(f, BigInterval(lo, hi), s, std::ldexp(hi - lo, 13 - bits), 1000);
+        detail::find_roots(f, BigInterval(lo, hi), s, std::ldexp(hi - lo, 13 - bits), 1000, mid);
     if (detail::decided(r)) {
       curve_answer(c, r, mid, s, out);
       return out;

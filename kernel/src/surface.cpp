@@ -30,6 +30,7 @@
 #include "detail/formulas.hpp"
 #include "detail/interval_face.hpp"
 #include "detail/root_search.hpp"
+#include "detail/upward.hpp"
 
 namespace gq {
 
@@ -58,7 +59,7 @@ void require(bool ok, const std::string& what) {
 
 // The built-in surfaces' enclosures are written once over the interval type I (Interval or
 // BigInterval).
-class Sphere final : public ImplicitSurface {
+class Sphere final : public ImplicitSurface, public detail::UpwardSurface {
  public:
   Sphere(double r, const Point3& c) : r_(r), c_(c) {}
   double value(const Point3& p) const override {
@@ -71,6 +72,8 @@ class Sphere final : public ImplicitSurface {
   bool has_big_enclosures() const override { return true; }
   BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
   std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
+  detail::Up up_value(const IBox3<detail::Up>& b) const override { return value_of(b); }
+  std::array<detail::Up, 3> up_gradient(const IBox3<detail::Up>& b) const override { return gradient_of(b); }
   std::string describe() const override { return "sphere(" + number(r_) + ")"; }
 
  private:
@@ -86,7 +89,7 @@ class Sphere final : public ImplicitSurface {
   Point3 c_;
 };
 
-class Ellipsoid final : public ImplicitSurface {
+class Ellipsoid final : public ImplicitSurface, public detail::UpwardSurface {
  public:
   Ellipsoid(double a, double b, double c) : a_(a), b_(b), c_(c) {}
   double value(const Point3& p) const override {
@@ -101,6 +104,8 @@ class Ellipsoid final : public ImplicitSurface {
   bool has_big_enclosures() const override { return true; }
   BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
   std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
+  detail::Up up_value(const IBox3<detail::Up>& b) const override { return value_of(b); }
+  std::array<detail::Up, 3> up_gradient(const IBox3<detail::Up>& b) const override { return gradient_of(b); }
   std::string describe() const override { return "ellipsoid(" + number(a_) + "," + number(b_) + "," + number(c_) + ")"; }
 
  private:
@@ -116,7 +121,7 @@ class Ellipsoid final : public ImplicitSurface {
   double a_, b_, c_;
 };
 
-class Torus final : public ImplicitSurface {
+class Torus final : public ImplicitSurface, public detail::UpwardSurface {
  public:
   Torus(double big, double small) : big_(big), small_(small) {}
   double value(const Point3& p) const override {
@@ -133,6 +138,8 @@ class Torus final : public ImplicitSurface {
   bool has_big_enclosures() const override { return true; }
   BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
   std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
+  detail::Up up_value(const IBox3<detail::Up>& b) const override { return value_of(b); }
+  std::array<detail::Up, 3> up_gradient(const IBox3<detail::Up>& b) const override { return gradient_of(b); }
   std::string describe() const override { return "torus(" + number(big_) + "," + number(small_) + ")"; }
 
  private:
@@ -195,20 +202,10 @@ struct LineFunction {
   I slope(const I& u) const { return dg_of(s, l, u); }
 };
 
-// The answer from decided roots: the root nearest the triangle's plane, its box in space, and
-// the point (Newton's when its parameter is in the root's enclosure, else the box's middle).
-template <class I>
-void answer(const Line<I>& l, const Roots<I>& r, double u, const Point3& o, const Vector3& n, SurfaceCenter& out) {
-  if (r.found.empty()) {
-    out.status = CenterStatus::no_root;
-    return;
-  }
-  const I* best = &r.found.front();
-  for (const I& f : r.found)
-    if (nearest(f) < nearest(*best)) best = &f;
-  const IBox3<I> box = along(l, *best);
-  const Interval bx = outward(box.x), by = outward(box.y), bz = outward(box.z);
-  const Interval t = outward(*best);
+// The answer from the proven enclosure t of the root (the nearest of `roots` roots) and the box it
+// gives in space: the point (Newton's when u is in t, else the box's middle) and the bound.
+void answer_from(const Interval& bx, const Interval& by, const Interval& bz, const Interval& t, std::size_t roots,
+                 double u, const Point3& o, const Vector3& n, SurfaceCenter& out) {
   Point3 p = o + u * n;
   double pt = u;
   if (!(std::isfinite(u) && t.contains(u) && is_finite(p))) {
@@ -223,7 +220,67 @@ void answer(const Line<I>& l, const Roots<I>& r, double u, const Point3& o, cons
   }
   out.point = p;
   out.t = pt;
-  out.status = r.found.size() >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
+  out.status = roots >= 2 ? CenterStatus::several_roots : CenterStatus::certified;
+}
+
+// The answer from decided roots: the root nearest the triangle's plane.
+template <class I>
+void answer(const Line<I>& l, const Roots<I>& r, double u, const Point3& o, const Vector3& n, SurfaceCenter& out) {
+  if (r.found.empty()) {
+    out.status = CenterStatus::no_root;
+    return;
+  }
+  const I* best = &r.found.front();
+  for (const I& f : r.found)
+    if (nearest(f) < nearest(*best)) best = &f;
+  const IBox3<I> box = along(l, *best);
+  answer_from(outward(box.x), outward(box.y), outward(box.z), outward(*best), r.found.size(), u, o, n, out);
+}
+
+// The fast path, with the rounding mode upward for its interval arithmetic (detail/upward.hpp):
+// g monotone over the whole range (at most one root), then interval Newton about Newton's point u:
+// N = u - g(u) / g'(U) strictly inside U, with U the whole range first (g'(range) is at hand, and
+// N is tight because g(u) is tiny), else a small interval around u. Then the bound from the point
+// p (= o + u n in doubles, given) to the farthest corner of the box o + N n, rounded up by the
+// hardware. Returns false (nothing proven) to leave it to the general search.
+bool fast_proof(const detail::UpwardSurface& s, const Triangle3& t, double reach, double u, const Point3& p,
+                double& bound) {
+  using detail::Up;
+  const detail::RoundUpward upward;
+  const Line<Up> l = enclose_line<Up>(t);
+  if (l.den.sign() != UncertainSign::positive) return false;
+  const auto slope = [&](const Up& v) {
+    const std::array<Up, 3> gr = s.up_gradient(along(l, v));
+    return gr[0] * l.n.x + gr[1] * l.n.y + gr[2] * l.n.z;
+  };
+  const Up range(-reach, reach);
+  const Up d_range = slope(range);
+  if (detail::zero_in(d_range)) return false;
+  const Up at(u);
+  const Up g = s.up_value(along(l, at));
+  // The width N would have with an exact slope: g(u)'s own, over the smallest |g'|.
+  const double least_slope = d_range.lo() > 0 ? d_range.lo() : -d_range.hi();
+  const double floor_width = (g.hi() - g.lo()) / least_slope;
+  Up n = at - g / d_range;
+  bool proven = detail::inside(n, range) && n.hi() - n.lo() <= 4 * floor_width + 0x1p-60 * reach;
+  double w = std::max(std::fabs(u) * 0x1p-40, reach * 0x1p-45);
+  for (int k = 0; k < 12 && !proven; ++k, w *= 64) {
+    const Up near(std::max(-reach, -((-u) + w)), std::min(reach, u + w));  // u -+ w within the range
+    const Up d = slope(near);
+    if (detail::zero_in(d)) return false;
+    n = at - g / d;
+    proven = detail::inside(n, near);
+  }
+  if (!proven) return false;
+  const IBox3<Up> b = along(l, n);
+  // Each coordinate's largest distance to the box, rounded up; their norm rounded up.
+  const auto reach_of = [](const Up& x, double c) {
+    const double above = x.hi() - c, below = c - x.lo();
+    return above > below ? above : below;
+  };
+  const double dx = reach_of(b.x, p.x), dy = reach_of(b.y, p.y), dz = reach_of(b.z, p.z);
+  bound = std::sqrt(dx * dx + dy * dy + dz * dz);
+  return std::isfinite(bound);
 }
 
 }  // namespace
@@ -287,15 +344,20 @@ Start start(const ImplicitSurface& s, const Triangle3& t, double range_factor) {
   st.reach = dl.reach;
   st.line_ok = dl.ok;
   if (!st.line_ok) return st;
-  // Newton in doubles from the triangle's plane.
-  double u = 0.0;
+  // Newton in doubles from the triangle's plane, until the step is at the rounding of the point's
+  // coordinates, or stops shrinking (then it is rounding noise).
+  const double scale = std::max({std::fabs(st.o.x), std::fabs(st.o.y), std::fabs(st.o.z)}) /
+                       std::hypot(st.n.x, st.n.y, st.n.z);
+  double u = 0.0, last = INFINITY;
   for (int k = 0; k < 60; ++k) {
     const Point3 p = st.o + u * st.n;
     const double step = s.value(p) / dot(s.gradient(p), st.n);
     if (!std::isfinite(step)) break;
     u -= step;
     ++st.iterations;
-    if (std::fabs(step) <= 0x1p-50 * std::max(std::fabs(u), 0x1p-30 * st.reach)) break;
+    const double size = std::fabs(step);
+    if (size <= 0x1p-51 * (scale + std::fabs(u)) || (k >= 3 && size > 0.5 * last)) break;
+    last = size;
   }
   st.u = u;
   return st;
@@ -332,8 +394,24 @@ SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t,
   out.bound = std::numeric_limits<double>::infinity();
   out.iterations = st.iterations;
 
+  // The fast path (surfaces that evaluate with the rounding mode upward).
+  if (st.line_ok && std::isfinite(st.u) && std::fabs(st.u) < st.reach) {
+    if (const auto* up = dynamic_cast<const detail::UpwardSurface*>(&s)) {
+      const Point3 p = st.o + st.u * st.n;
+      double bound = 0;
+      if (is_finite(p) && fast_proof(*up, t, st.reach, st.u, p, bound)) {
+        out.point = p;
+        out.t = st.u;
+        out.bound = bound;
+        out.status = CenterStatus::certified;
+        return out;
+      }
+    }
+  }
+
   // The proof in double intervals.
   const Line<Interval> il = enclose_line<Interval>(t);
+  if (il.den.sign() != UncertainSign::positive) detail::require_not_collinear(t, "surface_circumcenter");
   if (st.line_ok && il.den.sign() == UncertainSign::positive) {
     const Roots<Interval> r = find_roots(LineFunction<Interval>{s, il}, Interval(-st.reach, st.reach), st.u, st.reach * 0x1p-40, 4000);
     if (decided(r)) {

@@ -206,7 +206,9 @@ class Refiner {
     off_half_sine_ = std::sin(off_bound_->degrees() * (3.14159265358979323846 / 360.0));
   }
   double off_half_sine_ = 1.0;  // sin(theta' / 2)
-  void give_up(const Entry& e, Reason why);
+  void give_up(const Entry& e, Reason why) { give_up(e.v, why); }
+  void give_up(const std::array<VertexId, 3>& v, Reason why);
+  std::optional<Reason> given_up(const std::array<VertexId, 3>& v) const;
   bool current(const Entry& e) const;
   std::array<VertexId, 3> vertices(TriangleId t) const {
     return {tr_.vertex(3 * t), tr_.vertex(3 * t + 1), tr_.vertex(3 * t + 2)};
@@ -219,7 +221,10 @@ class Refiner {
     cls_[u] = tr_.is_real(u) ? cls : no_index;
   }
   std::uint32_t cls_of(TriangleId u) const { return u < cls_.size() ? cls_[u] : no_index; }
-  void finish();
+  void settle();
+  void round_crossings(bool last);
+  void renumber(const Triangulation& before);
+  bool finish();
   // The logged slots still tagged `pending` take the region of a neighbour across an unconstrained
   // edge, from the tagged ones outward (regions are bounded by constrained edges).
   static constexpr std::uint32_t pending = 0xfffffffdu;
@@ -302,6 +307,9 @@ class Refiner {
   }
   double floor_ = 0.0;
   std::size_t added_ = 0;  // vertices added (inserted + split)
+  // Roundings of crossing vertices after which the triangles they spoil are refined again (see
+  // settle()); after more, those triangles are given up (Reason::crossing_rounding).
+  static constexpr std::size_t refined_roundings = 4;
   std::size_t steps_ = 0;
 };
 
@@ -487,11 +495,7 @@ void Refiner::grade(TriangleId t) {
   const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &c = tr_.point(v[2]);
   const bool shape = fails_shape(a, b, c) && !exempt_corner(t);
   if (!shape && !fails_size(t, a, b, c)) return;
-  if (!given_up_.empty()) {
-    auto sorted = v;
-    std::sort(sorted.begin(), sorted.end());
-    if (given_up_.count(sorted) != 0) return;
-  }
+  if (!given_up_.empty() && given_up(v)) return;
   double r = 0;
   const Point2 center = circumcenter_plain(a, b, c, r);
   const std::uint32_t where = curve_index(center);
@@ -517,10 +521,18 @@ bool Refiner::current(const Entry& e) const {
   return e.t < tr_.triangle_slots() && vertices(e.t) == e.v && cls_of(e.t) != no_index;
 }
 
-void Refiner::give_up(const Entry& e, Reason why) {
-  auto sorted = e.v;
+void Refiner::give_up(const std::array<VertexId, 3>& v, Reason why) {
+  auto sorted = v;
   std::sort(sorted.begin(), sorted.end());
   given_up_.emplace(sorted, why);
+}
+
+std::optional<UnrefinedTriangle::Reason> Refiner::given_up(const std::array<VertexId, 3>& v) const {
+  auto sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  const auto it = given_up_.find(sorted);
+  if (it == given_up_.end()) return std::nullopt;
+  return it->second;
 }
 
 void Refiner::refine_triangle(const Entry& e) {
@@ -883,35 +895,125 @@ void Refiner::work_off_queue() {
   }
 }
 
-void Refiner::finish() {
-  // Crossings made by rerouted segments are exact: to doubles, as everything written must be. When
-  // the rounding has to rebuild the mesh (slots change), each new triangle takes the region of the
-  // old triangle holding its centroid.
-  if (tr_.has_exact_vertices()) {
-    const Triangulation before = tr_;
-    const std::vector<std::uint32_t> old_cls = cls_;
-    log_.clear();
-    const RoundingReport rounding = tr_.round_to_doubles();
-    rep_.rounding = rounding;
-    if (rounding.rebuilds > 0) {
-      cls_.assign(tr_.triangle_slots(), no_index);
-      for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {
-        if (!tr_.is_real(t)) continue;
-        const Point2 &a = tr_.point(tr_.vertex(3 * t)), &b = tr_.point(tr_.vertex(3 * t + 1)), &c = tr_.point(tr_.vertex(3 * t + 2));
-        const TriangleId old = before.locate({(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3});
-        cls_[t] = old != no_index && old < old_cls.size() ? old_cls[old] : no_index;
-      }
-    } else {
-      // Moved or merged vertices: what was written takes the region of a neighbour across an
-      // unconstrained edge.
-      for (const TriangleId u : log_) tag(u, pending);
-      flood_pending();
-    }
-    log_.clear();
+// Works off the queue; then, while refinement has left crossing vertices (exact), rounds them
+// (round_crossings()) and works off what the rounding spoiled, which may make crossings again.
+void Refiner::settle() {
+  work_off_queue();
+  while (tr_.has_exact_vertices()) {
+    round_crossings(rep_.roundings >= refined_roundings);
+    ++rep_.roundings;
+    work_off_queue();
   }
+}
+
+// Crossings made by rerouted segments are exact: to doubles, as everything written must be. The
+// rounding moves some vertices off the nearest double that grading saw (a displaced vertex, a
+// merge) and flips edges, so it can leave triangles failing: those are graded again and queued,
+// or with `last` given up (Reason::crossing_rounding) unless they were given up before. When the
+// rounding has to rebuild the mesh (slots and vertex ids change), each new triangle takes the
+// region of the old triangle holding its centroid, and everything is graded again.
+void Refiner::round_crossings(bool last) {
+  std::vector<VertexId> exact;  // the vertices that may move
+  for (VertexId v = 0; v < tr_.vertex_count(); ++v)
+    if (tr_.is_live(v) && tr_.kind(v) == VertexKind::crossing && !tr_.exact_point(v).is_representable()) exact.push_back(v);
+  const Triangulation before = tr_;
+  const std::vector<std::uint32_t> old_cls = cls_;
+  log_.clear();
+  const RoundingReport rounding = tr_.round_to_doubles();
+  tr_.record_changes(&log_);  // (a rebuild replaces the triangulation, and its recording with it)
+  rep_.rounding.rounded += rounding.rounded;
+  rep_.rounding.displaced += rounding.displaced;
+  rep_.rounding.merged += rounding.merged;
+  rep_.rounding.rebuilds += rounding.rebuilds;
+  rep_.rounding.max_displacement = std::max(rep_.rounding.max_displacement, rounding.max_displacement);
+  std::vector<TriangleId> changed;
+  if (rounding.rebuilds > 0) {
+    cls_.assign(tr_.triangle_slots(), no_index);
+    for (TriangleId t = 0; t < tr_.triangle_slots(); ++t) {
+      if (!tr_.is_real(t)) continue;
+      const Point2 &a = tr_.point(tr_.vertex(3 * t)), &b = tr_.point(tr_.vertex(3 * t + 1)), &c = tr_.point(tr_.vertex(3 * t + 2));
+      const TriangleId old = before.locate({(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3});
+      cls_[t] = old != no_index && old < old_cls.size() ? old_cls[old] : no_index;
+      changed.push_back(t);
+    }
+    renumber(before);
+  } else {
+    // What was written takes the region of a neighbour across an unconstrained edge; the
+    // triangles around a moved vertex keep their slots (and regions) but not their shapes.
+    for (const TriangleId u : log_) tag(u, pending);
+    flood_pending();
+    changed = log_;
+    for (const VertexId v : exact) {
+      if (!tr_.is_live(v)) continue;  // (merged)
+      const CornerId start = tr_.corner_of(v);
+      CornerId c = start;
+      do {
+        changed.push_back(c / 3);
+        c = next_corner(tr_.opposite(next_corner(c)));
+      } while (c != start);
+    }
+  }
+  log_.clear();
+  std::sort(changed.begin(), changed.end());
+  changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+  for (const TriangleId t : changed) {
+    if (cls_of(t) == no_index || !tr_.is_real(t)) continue;
+    const auto v = vertices(t);
+    if (last) {
+      if (given_up(v)) continue;  // (its reason stands)
+      const Point2 &a = tr_.point(v[0]), &b = tr_.point(v[1]), &c = tr_.point(v[2]);
+      if ((fails_shape(a, b, c) && !exempt_corner(t)) || fails_size(t, a, b, c)) give_up(v, Reason::crossing_rounding);
+    } else {
+      // A reason found for the triangle before the rounding need not hold now: try it again.
+      auto sorted = v;
+      std::sort(sorted.begin(), sorted.end());
+      given_up_.erase(sorted);
+      grade(t);
+    }
+  }
+}
+
+// After a rebuild (new vertex ids, the same doubles): the per-vertex state follows the points.
+void Refiner::renumber(const Triangulation& before) {
+  std::map<std::pair<double, double>, VertexId> at;
+  for (VertexId v = 0; v < tr_.vertex_count(); ++v)
+    if (tr_.is_live(v)) at.emplace(std::make_pair(tr_.point(v).x, tr_.point(v).y), v);
+  auto id = [&](VertexId old) {
+    if (old == infinite_vertex || !before.is_live(old)) return no_index;
+    const auto it = at.find({before.point(old).x, before.point(old).y});
+    return it != at.end() ? it->second : no_index;
+  };
+  std::map<std::array<VertexId, 3>, Reason> given_up;
+  for (const auto& [v, why] : given_up_) {
+    std::array<VertexId, 3> w = {id(v[0]), id(v[1]), id(v[2])};
+    if (w[0] == no_index || w[1] == no_index || w[2] == no_index) continue;
+    std::sort(w.begin(), w.end());
+    given_up.emplace(w, why);
+  }
+  given_up_ = std::move(given_up);
+  apex_.assign(tr_.vertex_count(), 0);
+  for (Corner& k : corners_) {
+    k.apex = id(k.apex);
+    if (k.apex != no_index) apex_[k.apex] = 1;
+  }
+  std::unordered_multimap<VertexId, std::pair<std::uint32_t, double>> parameter;
+  for (const auto& [v, p] : parameter_)
+    if (const VertexId w = id(v); w != no_index) parameter.emplace(w, p);
+  parameter_ = std::move(parameter);
+  for (VertexId& v : rep_.corners) v = id(v);
+}
+
+// The report: the kept triangles, the smallest angles, the exempt and unrefined triangles. Every
+// unrefined one was given up, for its reason: a failing triangle that was not (none, as every loop
+// grades the triangles it writes) is queued instead, and false returned for run() to go on.
+bool Refiner::finish() {
   Domain& d = rep_.domain;
   const std::size_t n = tr_.triangle_slots();
   d.inside.assign(n, 0);
+  d.kept = 0;
+  rep_.exempt.clear();
+  rep_.unrefined.clear();
+  bool settled = true;
   const bool attributes = !domain_.attribute.empty(), areas = !domain_.max_area.empty();
   if (attributes) d.attribute.assign(n, 0.0);
   if (areas) d.max_area.assign(n, -1.0);
@@ -959,12 +1061,15 @@ void Refiner::finish() {
       rep_.smallest_angle = std::min(rep_.smallest_angle, angle);
     }
     if (failing) {
-      auto sorted = v;
-      std::sort(sorted.begin(), sorted.end());
-      const auto it = given_up_.find(sorted);
-      rep_.unrefined.push_back({t, it != given_up_.end() ? it->second : Reason::steiner_budget, angle});
+      if (const std::optional<Reason> why = given_up(v)) {
+        rep_.unrefined.push_back({t, *why, angle});
+      } else {
+        grade(t);
+        settled = false;
+      }
     }
   }
+  return settled;
 }
 
 void Refiner::run() {
@@ -1056,7 +1161,10 @@ void Refiner::run() {
       if (k == 0) break;
     }
   }
-  finish();
+  // The report queues a failing triangle that was never given up (none is left so, as the loops
+  // grade all they write) and asks for another round.
+  settle();
+  while (!finish()) settle();
 }
 
 }  // namespace

@@ -3,6 +3,10 @@
 #   test_kernel_predicates     the kernel's predicates, conversions and intervals (kernel_predicates.cpp)
 #   test_kernel_counters       the stage counters, against gq::kernel as configured and (a second
 #                              executable from the same source) against gq::kernel_counted
+#   test_kernel_surfaces       surfaces, expressions and the certified surface circumcenter
+#   test_kernel_surface_random the surface circumcenter on random expression surfaces
+#                              (tests/support/random_expressions.hpp) against an MPFR oracle
+#                              (tests/support/surface_oracle.hpp)
 # CTest runs each Boost.Test suite of each executable as its own test, named after the property.
 
 # Boost.Test suites, in the order the sources define them. Keep in step with the
@@ -48,5 +52,17 @@ add_executable(test_kernel_counters_compiled_in stage_counters.cpp)
 gq_add_kernel_tests(test_kernel_counters_compiled_in gq::kernel_counted kernel_counted stage_counters)
 
 add_executable(test_kernel_surfaces surfaces.cpp)
+# surfaces.cpp also tests the solvers' internal upward-rounding intervals (kernel/src/detail/upward.hpp),
+# which must be compiled as the kernel is: with -frounding-math.
+target_include_directories(test_kernel_surfaces PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+target_compile_options(test_kernel_surfaces PRIVATE -frounding-math)
 gq_add_kernel_tests(test_kernel_surfaces gq::kernel kernel surface_circumcenter_contains_the_true_center
-                    surface_circumcenter_statuses expressions)
+                    surface_circumcenter_statuses surface_incircle_test expressions)
+
+add_executable(test_kernel_surface_random surface_random.cpp)
+gq_add_kernel_tests(test_kernel_surface_random gq::kernel kernel random_surface_expressions_parse_back
+                    random_expression_surfaces_contain_the_true_center)
+
+add_executable(test_kernel_patches patches.cpp)
+gq_add_kernel_tests(test_kernel_patches gq::kernel kernel patch_circumcenter_contains_the_true_center patch_statuses
+                    equidistant_points)

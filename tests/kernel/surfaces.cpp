@@ -16,6 +16,7 @@
 #include <boost/multiprecision/mpfr.hpp>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -23,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "detail/upward.hpp"  // (kernel/src: the solvers' internal upward-rounding intervals)
 #include "test_rng.hpp"
 
 namespace gq::test {
@@ -757,6 +759,111 @@ BOOST_AUTO_TEST_CASE(mpfr_interval_operations_contain_the_exact_result) {
     BOOST_TEST(BigInterval::precision() == 300);
   }
   BOOST_TEST(BigInterval::precision() == 128);
+}
+
+// The solvers' fast-path intervals (kernel/src/detail/upward.hpp), computed with the rounding mode
+// upward: every operation on random intervals (both signs, straddling 0, thin and wide, tiny and
+// huge magnitudes) holds the oracle's exact results at the ends and at random inner points, and is
+// no wider than the exact range plus a few ulps (a bound rounded the wrong way, or a sign case
+// mixed up, fails one or the other).
+BOOST_AUTO_TEST_CASE(upward_intervals_contain_the_exact_result) {
+  using detail::Up;
+  Rng rng(24);
+  const auto draw = [&]() {
+    const double scale = std::ldexp(1.0, static_cast<int>(rng.unit() * 80) - 40);
+    const double a = (rng.unit() * 2 - 1) * scale;
+    const double kind = rng.unit();
+    if (kind < 0.2) return std::pair{a, a};                                   // a point
+    if (kind < 0.4) return std::pair{a, std::nextafter(std::nextafter(a, INFINITY), INFINITY)};  // thin
+    const double b = a + rng.unit() * scale * (kind < 0.7 ? 1e-6 : 2);        // narrow or wide
+    return std::pair{a, b};
+  };
+  struct Op2 {
+    const char* name;
+    std::function<Up(const Up&, const Up&)> up;
+    std::function<Big(const Big&, const Big&)> big;
+  };
+  const std::vector<Op2> ops2 = {
+      {"+", [](const Up& a, const Up& b) { return a + b; }, [](const Big& a, const Big& b) -> Big { return a + b; }},
+      {"-", [](const Up& a, const Up& b) { return a - b; }, [](const Big& a, const Big& b) -> Big { return a - b; }},
+      {"*", [](const Up& a, const Up& b) { return a * b; }, [](const Big& a, const Big& b) -> Big { return a * b; }},
+      {"/", [](const Up& a, const Up& b) { return a / b; }, [](const Big& a, const Big& b) -> Big { return a / b; }},
+      {"min", [](const Up& a, const Up& b) { return min(a, b); },
+       [](const Big& a, const Big& b) -> Big { return a < b ? a : b; }},
+      {"max", [](const Up& a, const Up& b) { return max(a, b); },
+       [](const Big& a, const Big& b) -> Big { return a > b ? a : b; }},
+  };
+  struct Op1 {
+    const char* name;
+    std::function<Up(const Up&)> up;
+    std::function<Big(const Big&)> big;
+  };
+  const std::vector<Op1> ops1 = {
+      {"square", [](const Up& a) { return square(a); }, [](const Big& a) -> Big { return a * a; }},
+      {"sqrt", [](const Up& a) { return sqrt(a); }, [](const Big& a) -> Big { return sqrt(a); }},
+      {"abs", [](const Up& a) { return abs(a); }, [](const Big& a) -> Big { return abs(a); }},
+      {"-", [](const Up& a) { return -a; }, [](const Big& a) -> Big { return -a; }},
+      {"sin", [](const Up& a) { return detail::up_sin(a); }, [](const Big& a) -> Big { return sin(a); }},
+      {"cos", [](const Up& a) { return detail::up_cos(a); }, [](const Big& a) -> Big { return cos(a); }},
+      {"exp", [](const Up& a) { return detail::up_exp(a); }, [](const Big& a) -> Big { return exp(a); }},
+      {"log", [](const Up& a) { return detail::up_log(a); }, [](const Big& a) -> Big { return log(a); }},
+  };
+  std::size_t outside = 0, wide = 0, tested = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const auto [al, ah] = draw();
+    const auto [bl, bh] = draw();
+    const double as[3] = {al, ah, al + (ah - al) * rng.unit()}, bs[3] = {bl, bh, bl + (bh - bl) * rng.unit()};
+    for (const Op2& op : ops2) {
+      Interval r;
+      {
+        const detail::RoundUpward upward;
+        r = op.up(Up(al, ah), Up(bl, bh)).interval();
+      }
+      if (op.name[0] == '/' && bl <= 0 && bh >= 0) {
+        BOOST_TEST((r.lo() == -INFINITY && r.hi() == INFINITY));
+        continue;
+      }
+      Big lo_exact = 0, hi_exact = 0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const Big e = op.big(Big(as[i]), Big(bs[j]));
+          ++tested;
+          if (!(Big(r.lo()) <= e && e <= Big(r.hi())) && ++outside <= 5)
+            BOOST_ERROR("[" << al << ", " << ah << "] " << op.name << " [" << bl << ", " << bh << "] misses " << e);
+          if (i + j == 0 || e < lo_exact) lo_exact = e;
+          if (i + j == 0 || e > hi_exact) hi_exact = e;
+        }
+      // Not wider than the exact range over the ends (which is the range for + - * / min max over
+      // a box's corners) plus four ulps of each bound.
+      if (op.name[0] != '/' || true) {
+        const double slack_lo = std::ldexp(std::fabs(static_cast<double>(lo_exact)), -50) + 1e-300;
+        const double slack_hi = std::ldexp(std::fabs(static_cast<double>(hi_exact)), -50) + 1e-300;
+        if ((Big(r.lo()) < lo_exact - Big(slack_lo) || Big(r.hi()) > hi_exact + Big(slack_hi)) && ++wide <= 5)
+          BOOST_ERROR(op.name << ": [" << r.lo() << ", " << r.hi() << "] is wider than [" << lo_exact << ", "
+                              << hi_exact << "]");
+      }
+    }
+    for (const Op1& op : ops1) {
+      if ((op.name == std::string("sqrt") || op.name == std::string("log")) && al <= 0) continue;
+      if (op.name == std::string("exp") && ah > 700) continue;
+      Interval r;
+      {
+        const detail::RoundUpward upward;
+        r = op.up(Up(al, ah)).interval();
+      }
+      for (const double x : as) {
+        const Big e = op.big(Big(x));
+        ++tested;
+        if (!(Big(r.lo()) <= e && e <= Big(r.hi())) && ++outside <= 5)
+          BOOST_ERROR(op.name << "([" << al << ", " << ah << "]) misses " << e << " at " << x);
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE(tested << " exact results checked against the upward intervals");
+  BOOST_TEST(outside == 0u);
+  BOOST_TEST(wide == 0u);
+  // The rounding mode is restored.
+  BOOST_TEST(std::fegetround() == FE_TONEAREST);
 }
 
 BOOST_AUTO_TEST_CASE(undefined_parts_give_the_whole_line) {

@@ -27,10 +27,15 @@ Line<I> enclose_line(const Triangle3& t) {
   const Point3 &a = t.a, &b = t.b, &c = t.c;
   const Vec3<I> ib{I(b.x) - I(a.x), I(b.y) - I(a.y), I(b.z) - I(a.z)};
   const Vec3<I> ic{I(c.x) - I(a.x), I(c.y) - I(a.y), I(c.z) - I(a.z)};
+  // o = a + (|c'|^2 (n x b') + |b'|^2 (c' x n)) / (2 |n|^2), n = b' x c' (circumcenter_offset's
+  // formula), written as a + ((|b'|^2 c' - |c'|^2 b') x n) / (2 |n|^2): one cross product fewer.
   Line<I> l;
-  const Vec3<I> iu = circumcenter_offset(ib, ic, l.den);
-  l.o = {I(a.x) + iu.x, I(a.y) + iu.y, I(a.z) + iu.z};
   l.n = cross(ib, ic);
+  const I n2 = norm2(l.n), b2 = norm2(ib), c2 = norm2(ic);
+  l.den = n2 + n2;
+  const Vec3<I> w{b2 * ic.x - c2 * ib.x, b2 * ic.y - c2 * ib.y, b2 * ic.z - c2 * ib.z};
+  const Vec3<I> wn = cross(w, l.n);
+  l.o = {I(a.x) + wn.x / l.den, I(a.y) + wn.y / l.den, I(a.z) + wn.z / l.den};
   return l;
 }
 
@@ -57,12 +62,13 @@ struct DoubleLine {
   bool ok = false;  // o, n and the range are finite
 };
 
-// Checks the input (throwing gq::Error naming `who`) and computes the line in doubles.
+// Checks the input (throwing gq::Error naming `who`) and computes the line in doubles. Collinear
+// vertices are rejected by require_not_collinear (below), which the solvers call only when the
+// enclosure of 2 |n|^2 is not proven positive (a proven positive one rules collinearity out).
 inline DoubleLine double_line(const Triangle3& t, double range_factor, const char* who) {
   const std::string w(who);
   if (!(range_factor > 0 && std::isfinite(range_factor))) throw Error(w + ": range_factor must be positive");
   if (!(is_finite(t.a) && is_finite(t.b) && is_finite(t.c))) throw Error(w + ": a vertex is not finite");
-  if (collinear(t)) throw Error(w + ": the triangle is degenerate (its vertices are collinear)");
   DoubleLine l;
   const Point3 &a = t.a, &b = t.b, &c = t.c;
   const Vec3<double> db{b.x - a.x, b.y - a.y, b.z - a.z}, dc{c.x - a.x, c.y - a.y, c.z - a.z};
@@ -74,6 +80,11 @@ inline DoubleLine double_line(const Triangle3& t, double range_factor, const cha
   l.reach = next_up(next_up(range_factor * std::hypot(du.x, du.y, du.z)) / std::hypot(l.n.x, l.n.y, l.n.z));
   l.ok = std::isfinite(l.reach) && l.reach > 0 && is_finite(l.o);
   return l;
+}
+
+// Throws gq::Error naming `who` if the vertices are collinear (decided exactly).
+inline void require_not_collinear(const Triangle3& t, const char* who) {
+  if (collinear(t)) throw Error(std::string(who) + ": the triangle is degenerate (its vertices are collinear)");
 }
 
 }  // namespace gq::detail

@@ -12,6 +12,17 @@
 
 namespace gq::detail {
 
+// a^n for an integer n over an interval type T (repeated squaring: exact signs for any base; a
+// negative n is 1 / a^-n).
+template <class T>
+T power_by_squaring(const T& a, int n) {
+  if (n == 0) return T(1.0);
+  if (n < 0) return T(1.0) / power_by_squaring(a, -n);
+  if (n == 1) return a;
+  const T even = square(power_by_squaring(a, n / 2));
+  return n % 2 == 0 ? even : even * a;
+}
+
 inline Interval widen(double lo, double hi) { return Interval(next_down(lo), next_up(hi)); }
 inline Interval isqrt(const Interval& a) { return a.lo() < 0 ? Interval::whole() : sqrt(a); }
 inline Interval iexp(const Interval& a) {

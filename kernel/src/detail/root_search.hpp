@@ -65,32 +65,74 @@ struct Roots {
   std::vector<I> found;
   bool undecided = false;  // a piece was left unknown
   bool capped = false;     // ... because the piece budget ran out (more precision will not help)
+  // The distance from the center to the nearest piece left unknown (infinite: none), and the
+  // largest distance from it to the nearest root's enclosure: with two roots found, the answer
+  // stands when no unknown piece may hold a nearer root.
+  double undecided_nearest = INFINITY;
+  double best_far = INFINITY;
 };
 
-// The pieces of the range: each proven empty, proven to hold one root, or split. `u` is the
-// double Newton point (NaN if none); `min_width` the narrowest piece that is still split.
+// The distances from c to the nearest and the farthest point of x (rounded down, up).
+template <class I>
+double near_to(const I& x, double c) {
+  const Interval o = outward(x);
+  if (o.contains(c)) return 0.0;
+  return std::min(std::fabs(o.lo() - c), std::fabs(o.hi() - c)) * (1 - 0x1p-52);
+}
+template <class I>
+double far_from(const I& x, double c) {
+  const Interval o = outward(x);
+  return next_up(std::max(std::fabs(o.lo() - c), std::fabs(o.hi() - c))) * (1 + 0x1p-52);
+}
+
+// The pieces of the range, nearest to `center` first: each proven empty, proven to hold one root,
+// or split. `u` is the double Newton point (NaN if none); `min_width` the narrowest piece that is
+// still split. With two roots found, pieces farther from the center than the nearest root are not
+// examined: the answer is the nearest root, and `several` is already proven.
 template <class I, class F>
-Roots<I> find_roots(const F& f, const I& range, double u, double min_width, std::size_t max_pieces) {
+Roots<I> find_roots(const F& f, const I& range, double u, double min_width, std::size_t max_pieces,
+                    double center = 0.0) {
   Roots<I> r;
   const Interval outer = outward(range);
   if (std::isfinite(u) && outer.contains(u) && !zero_in(f.slope(range))) {
-    // Monotone over the whole range: at most one root. Look for it next to Newton's point first.
+    // Monotone over the whole range: at most one root. Look for it next to Newton's point first:
+    // one interval Newton step about u on a small interval around it, N = u - f(u) / f'(U), proves
+    // the root when N lies strictly inside U (and is then about as tight as f(u)'s enclosure).
     double w = std::max(std::fabs(u) * 0x1p-40, outer.width() * 0x1p-46);
     for (int k = 0; k < 12 && r.found.empty(); ++k, w *= 64) {
-      I root;
-      if (classify(f, padded(I(u), w, range), root) == Piece::one) r.found.push_back(std::move(root));
+      const I near = padded(I(u), w, range);
+      const I d = f.slope(near);
+      if (zero_in(d)) break;
+      const I n = I(u) - f.value(I(u)) / d;
+      if (inside(n, near)) {
+        r.found.push_back(n);
+        r.best_far = far_from(n, center);
+        return r;
+      }
     }
-    if (!r.found.empty()) return r;
   }
   std::vector<I> todo;
   todo.push_back(range);
-  for (std::size_t pieces = 0; !todo.empty() && r.found.size() < 2; ++pieces) {
+  std::size_t best = 0;  // the index of the nearest root found
+  for (std::size_t pieces = 0; !todo.empty(); ++pieces) {
+    // The nearest piece next.
+    std::size_t next = 0;
+    double key = INFINITY;
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      const double k = near_to(todo[i], center);
+      if (k < key || i == 0) {
+        key = k;
+        next = i;
+      }
+    }
+    if (r.found.size() >= 2 && key > r.best_far) break;  // the rest cannot hold a nearer root
     if (pieces > max_pieces) {
       r.undecided = r.capped = true;
+      r.undecided_nearest = std::min(r.undecided_nearest, key);
       break;
     }
-    const I piece = std::move(todo.back());
-    todo.pop_back();
+    const I piece = std::move(todo[next]);
+    todo.erase(todo.begin() + static_cast<std::ptrdiff_t>(next));
     // Each piece is examined widened by 1/64 of its width on both sides (within the range), so
     // that a root on a split point is inside some piece; a root found twice is merged below.
     const I wide = padded(piece, width_of(piece) / 64, range);
@@ -104,18 +146,24 @@ Roots<I> find_roots(const F& f, const I& range, double u, double min_width, std:
       for (I& k : r.found)
         if (overlap(root, k)) {
           known = true;
-          if (zero_in(f.slope(hull(root, k))))
+          if (zero_in(f.slope(hull(root, k)))) {
             r.undecided = true;
-          else
+            r.undecided_nearest = std::min(r.undecided_nearest, near_to(root, center));
+          } else {
             k = common(k, root);
+          }
         }
       if (!known) r.found.push_back(std::move(root));
+      for (std::size_t i = 0; i < r.found.size(); ++i)
+        if (near_to(r.found[i], center) < near_to(r.found[best], center) || best >= r.found.size()) best = i;
+      r.best_far = far_from(r.found[best], center);
       continue;
     }
     // Unknown (or one root found where others may remain): split, unless too narrow to split.
     I left, right;
     if (width_of(piece) <= min_width || !halves(piece, left, right)) {
       r.undecided = true;
+      r.undecided_nearest = std::min(r.undecided_nearest, near_to(piece, center));
       continue;
     }
     todo.push_back(std::move(right));
@@ -124,10 +172,11 @@ Roots<I> find_roots(const F& f, const I& range, double u, double min_width, std:
   return r;
 }
 
-// Whether the roots decide an answer: two or more found (several), or none left unknown.
+// Whether the roots decide an answer: with two or more found, when no unknown piece may hold a
+// root nearer than the nearest found; with fewer, when no piece is unknown.
 template <class I>
 bool decided(const Roots<I>& r) {
-  return r.found.size() >= 2 || !r.undecided;
+  return r.found.size() >= 2 ? r.undecided_nearest > r.best_far : !r.undecided;
 }
 
 }  // namespace gq::detail

@@ -14,8 +14,9 @@
 // Numbers are decimal (1, 0.5, 2e-3) or hexadecimal floats (0x1p-3), taken exactly when they are
 // doubles (a decimal is rounded to the nearest double, and the interval evaluation encloses that
 // double, not the decimal). pi and e are enclosed by the two doubles around them. A power with an
-// integer constant exponent is repeated multiplication (exact signs for any base); any other
-// exponent is std::pow in doubles and exp(b log a) in intervals, defined for a > 0.
+// integer constant exponent (x^2, x^-2, x^(-2), pow(x, 2)) is repeated multiplication (exact signs
+// for any base); any other exponent is std::pow in doubles and exp(b log a) in intervals, defined
+// for a > 0.
 //
 // The interval versions of sqrt, exp, log, sin, cos and tan take the C library's result widened by one
 // ulp on each side. That is sound when the library is off by less than one ulp, which glibc
@@ -68,6 +69,8 @@ class Expression {
     Kind kind;
     double number = 0;  // constant; ipow: the exponent
   };
+  /// The postfix program (public for the evaluators; not part of the API's promises).
+  const std::vector<Op>& program() const noexcept { return program_; }
 
  private:
   std::string text_;

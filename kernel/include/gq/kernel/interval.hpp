@@ -92,7 +92,17 @@ class Interval {
     return UncertainSign::uncertain;
   }
 
-  friend Interval operator+(Interval a, Interval b) noexcept { return {add_down(a.lo_, b.lo_), add_up(a.hi_, b.hi_)}; }
+  friend Interval operator+(Interval a, Interval b) noexcept {
+    const double lo = a.lo_ + b.lo_, hi = a.hi_ + b.hi_;
+    constexpr double big = std::numeric_limits<double>::max();
+    if (!(std::fabs(lo) <= big && std::fabs(hi) <= big)) [[unlikely]]
+      return {add_down(a.lo_, b.lo_), add_up(a.hi_, b.hi_)};  // infinite bounds or overflow
+    // The exact errors of the two rounded sums (two_sum): a bound steps one ulp outward only where
+    // rounding moved it inward. A sum that rounds to 0 is exact, so a stepped bound is not 0.
+    const double vl = lo - a.lo_, el = (a.lo_ - (lo - vl)) + (b.lo_ - vl);
+    const double vh = hi - a.hi_, eh = (a.hi_ - (hi - vh)) + (b.hi_ - vh);
+    return from_bounds(el < 0.0 ? -step_out(-lo) : lo, eh > 0.0 ? step_out(hi) : hi);
+  }
   friend Interval operator-(Interval a) noexcept { return from_bounds(-a.hi_, -a.lo_); }
   friend Interval operator-(Interval a, Interval b) noexcept { return a + (-b); }
   friend Interval operator*(Interval a, Interval b) noexcept {
@@ -148,6 +158,11 @@ class Interval {
     r.lo_ = lo;
     r.hi_ = hi;
     return r;
+  }
+  // The next double above the finite, nonzero x.
+  static double step_out(double x) noexcept {
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    return std::bit_cast<double>(x > 0.0 ? bits + 1 : bits - 1);
   }
   // a + b rounded toward -inf / +inf, via the exact error of the rounded sum.
   static double add_down(double a, double b) noexcept {

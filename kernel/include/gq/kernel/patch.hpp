@@ -23,9 +23,11 @@ struct PatchJet {
   std::array<T, 3> p, pu, pv;
 };
 
-/// The parameter rectangle [u0, u1] x [v0, v1] of a patch.
+/// The parameter rectangle [u0, u1] x [v0, v1] of a patch. A periodic direction (the patch closes
+/// on itself: P(u0, v) = P(u1, v)) is not a boundary: the solvers' search windows extend across it.
 struct PatchDomain {
   double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
+  bool u_periodic = false, v_periodic = false;
 };
 
 /// A smooth parametric patch with its partial derivatives, evaluable in doubles, over intervals
@@ -45,13 +47,14 @@ class ParametricPatch {
   Point3 point(double u, double v) const;
 };
 
-/// The cylinder of radius r around the z axis: P = (r cos u, r sin u, v), u in [0, 2 pi], v in
-/// [0, height]. Throws gq::Error unless r > 0 and height > 0 (finite).
+/// The cylinder of radius r around the z axis: P = (r cos u, r sin u, v), u in [0, 2 pi]
+/// (periodic), v in [0, height]. Throws gq::Error unless r > 0 and height > 0 (finite).
 std::shared_ptr<const ParametricPatch> cylinder_patch(double r, double height);
 /// A patch of the torus around the z axis, radii R > r > 0: P = ((R + r cos v) cos u,
-/// (R + r cos v) sin u, r sin v) over the given rectangle (default: the whole torus).
-std::shared_ptr<const ParametricPatch> torus_patch(double R, double r, PatchDomain d = {0, 6.283185307179586, 0,
-                                                                                    6.283185307179586});
+/// (R + r cos v) sin u, r sin v) over the given rectangle (default: the whole torus, periodic in
+/// both). A direction spanning 2 pi or more is made periodic.
+std::shared_ptr<const ParametricPatch> torus_patch(double R, double r,
+                                                   PatchDomain d = {0, 6.283185307179586, 0, 6.283185307179586, true, true});
 /// A wing: the NACA 4-digit airfoil `naca` (e.g. 2412: 2% camber at 40% chord, 12% thick) of the
 /// given chord, swept along z from 0 to span (the paper's figure 4). u in [-1, 1] runs around the
 /// section: x = chord u^2 from the trailing edge (u = -1, lower surface) through the leading edge
@@ -65,8 +68,8 @@ std::shared_ptr<const ParametricPatch> wing_patch(int naca, double chord, double
 /// `params` (used to start Newton's method and to place the search window). The answer is the
 /// solution (u, v, s) of P(u, v) = o + s n nearest the triangle's plane among those in the window:
 /// |s| |n| <= range_factor R and (u, v) in the parameter box of `params` grown on every side by
-/// its own extent plus 2 range_factor R / |dP/du| (in u) and 2 range_factor R / |dP/dv| (in v), at
-/// the parameters' mean, clipped to the domain. `bound` is proven by Krawczyk's operator (the
+/// its own extent plus range_factor R / |dP/du| (in u) and range_factor R / |dP/dv| (in v), at
+/// the parameters' mean, clipped to the domain in its non-periodic directions. `bound` is proven by Krawczyk's operator (the
 /// statuses as for implicit surfaces); `parameters` holds (u, v) of the returned point.
 SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t, const std::array<Point2, 3>& params,
                                    double range_factor = 1.0);

@@ -143,6 +143,10 @@ struct UnrefinedTriangle {
     no_segment_split,  ///< the circumcenter lies beyond a segment and split_segments is false
     not_representable,  ///< the point to insert rounds onto a vertex or an edge it may not lie on
     angle_unreachable,  ///< above 30 degrees: refining this triangle would run away (see min_angle)
+    /// Spoiled by rounding the crossing vertices of rerouted segments to doubles (see
+    /// RefineReport::rounding) when refinement had already gone on after four such roundings
+    /// (RefineReport::roundings is then at least 5): each time, it can make crossings to round again.
+    crossing_rounding,
   };
   TriangleId triangle = no_index;
   Reason reason = Reason::edge_floor;
@@ -155,16 +159,20 @@ struct RefineReport {
   std::size_t split_vertices = 0;  ///< vertices added on segments
   /// Of split_vertices: crossing vertices made when a split point off its edge's line (rounded)
   /// rerouted the segment across another one passing within an ulp or so. They are not counted
-  /// against max_steiner (no budget can foresee them); the final rounding may merge them.
+  /// against max_steiner (no budget can foresee them); the rounding may merge them.
   std::size_t reroute_crossings = 0;
   std::size_t deleted = 0;    ///< free vertices deleted near new split vertices
   std::size_t coarsened = 0;  ///< free vertices removed by QualityOptions::coarsen
   /// Removals coarsening undid: the vertex went back in under a new id (the old id is not live).
   std::size_t restored = 0;
   std::size_t hull_segments = 0;  ///< convex hull edges made constrained (a domain with convex_hull)
-  /// The final round_to_doubles() of crossing vertices that refinement made (a rerouted split
-  /// segment crossing another within an ulp or so); its merged vertices are no longer live.
+  /// The round_to_doubles() of crossing vertices that refinement made (a rerouted split segment
+  /// crossing another within an ulp or so), summed over `roundings` rounds: a rounding can spoil
+  /// triangles (moving a vertex off the double grading saw, flipping edges), which are then refined
+  /// like any other, and that can make crossings to round again. After four roundings, what the
+  /// next one spoils is left (Reason::crossing_rounding). Its merged vertices are no longer live.
   RoundingReport rounding;
+  std::size_t roundings = 0;  ///< how many times (0: no exact vertex was left to round)
   double h = 0.0;             ///< the paper's h, from the input
   double min_edge = 0.0;      ///< the edge floor used
   /// The smallest angle of any kept triangle that is not exempt, in degrees (approximate; 60 for
