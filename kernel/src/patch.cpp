@@ -614,10 +614,46 @@ void patch_answer(const ParametricPatch& patch, const detail::Line<I>& l, const 
                     newton_ok, out);
 }
 
-// The fast path, with the rounding mode upward (detail/upward.hpp): the window one-to-one (a
-// regular Jacobian enclosure over it), then one Krawczyk step on a small box about Newton's point
-// strictly inside that box. Writes the center's box and the root's enclosure (exact conversions);
-// false leaves it to the general search.
+// No root of f in the box w, proven by subdividing it into boxes whose residual enclosure misses 0
+// (at most `budget` boxes, none narrower than `finest` times w's widths).
+template <class I>
+bool exclude(const PatchSystem<I>& f, const V3<I>& w, std::size_t& budget, double finest) {
+  std::vector<V3<I>> todo{w};
+  V3<double> full;
+  for (std::size_t i = 0; i < 3; ++i) full[i] = width_of(w[i]);
+  while (!todo.empty()) {
+    if (budget == 0) return false;
+    --budget;
+    const V3<I> box = std::move(todo.back());
+    todo.pop_back();
+    const V3<I> r = f.residual(box);
+    if (!zero_in(r[0]) || !zero_in(r[1]) || !zero_in(r[2])) continue;
+    std::size_t side = 0;
+    double widest = -1;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double rel = full[i] > 0 ? width_of(box[i]) / full[i] : 0;
+      if (rel > widest) {
+        widest = rel;
+        side = i;
+      }
+    }
+    if (widest <= finest) return false;
+    const double mid = box[side].lo() / 2 + box[side].hi() / 2;
+    if (!(mid > box[side].lo() && mid < box[side].hi())) return false;
+    V3<I> a = box, b = box;
+    a[side] = I(box[side].lo(), mid);
+    b[side] = I(mid, box[side].hi());
+    todo.push_back(std::move(a));
+    todo.push_back(std::move(b));
+  }
+  return true;
+}
+
+// The fast path, with the rounding mode upward (detail/upward.hpp): one Krawczyk step on a small box
+// about Newton's point, strictly inside that box, proves a root X. The window holds no other when
+// its Jacobian enclosure is regular (at most one root); otherwise, when a box B around X is regular
+// and the rest of the window, cut into six boxes around B, is proven free of roots. Writes the
+// center's box and the root's enclosure (exact conversions); false leaves it to the general search.
 bool fast_patch_proof(const ParametricPatch& s, const Triangle3& t, const V3<double>& lo, const V3<double>& hi,
                       const V3<double>& newton, const V3<double>& scale, Interval box[3], Interval root[3]) {
   const detail::RoundUpward upward;
@@ -625,21 +661,52 @@ bool fast_patch_proof(const ParametricPatch& s, const Triangle3& t, const V3<dou
   if (l.den.sign() != UncertainSign::positive) return false;
   const PatchSystem<Up> f{s, l};
   const V3<Up> window{Up(lo[0], hi[0]), Up(lo[1], hi[1]), Up(lo[2], hi[2])};
-  if (!one_to_one(f, window)) return false;
+  // newton -+ k scale within the window.
+  const auto around = [&](double k) {
+    V3<Up> b;
+    for (std::size_t i = 0; i < 3; ++i)
+      b[i] = Up(std::max(lo[i], -((-newton[i]) + k * scale[i])), std::min(hi[i], newton[i] + k * scale[i]));
+    return b;
+  };
+  std::optional<V3<Up>> found;
   double k = 0x1p-40;
-  for (int step = 0; step < 10; ++step, k *= 64) {
-    V3<Up> near;
-    for (std::size_t i = 0; i < 3; ++i)  // newton -+ k scale within the window
-      near[i] = Up(std::max(lo[i], -((-newton[i]) + k * scale[i])), std::min(hi[i], newton[i] + k * scale[i]));
+  for (int step = 0; step < 10 && !found; ++step, k *= 64) {
+    const V3<Up> near = around(k);
     const std::optional<V3<Up>> kw = krawczyk(f, near);
     if (!kw) return false;
-    if (box_inside(*kw, near)) {
-      if (!center_box(s, l, *kw, box)) return false;
-      for (std::size_t i = 0; i < 3; ++i) root[i] = (*kw)[i].interval();
-      return true;
+    if (box_inside(*kw, near)) found = kw;
+  }
+  if (!found) return false;
+  if (!one_to_one(f, window)) {
+    // The largest regular box about Newton's point, growing by 4 from the proof's box.
+    V3<Up> regular = around(k / 64);
+    for (double g = k / 16; g < 1; g *= 4) {
+      const V3<Up> next = around(g);
+      if (!one_to_one(f, next)) break;
+      regular = next;
+    }
+    if (!one_to_one(f, regular) || !box_inside(*found, regular)) return false;
+    // The window less the regular box: below and above it along u, then along v within its u
+    // range, then along t within its u and v ranges.
+    std::size_t budget = 200;
+    V3<Up> rest = window;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (window[i].lo() < regular[i].lo()) {
+        V3<Up> below = rest;
+        below[i] = Up(window[i].lo(), regular[i].lo());
+        if (!exclude(f, below, budget, 1.0 / 64)) return false;
+      }
+      if (regular[i].hi() < window[i].hi()) {
+        V3<Up> above = rest;
+        above[i] = Up(regular[i].hi(), window[i].hi());
+        if (!exclude(f, above, budget, 1.0 / 64)) return false;
+      }
+      rest[i] = regular[i];
     }
   }
-  return false;
+  if (!center_box(s, l, *found, box)) return false;
+  for (std::size_t i = 0; i < 3; ++i) root[i] = (*found)[i].interval();
+  return true;
 }
 
 template <class I>
@@ -752,13 +819,15 @@ SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t,
     last = change;
   }
 
-  // The window: the parameters' box grown by its extent plus range_factor R / |P_u| (|P_v|).
+  // The window: the parameters' box grown by its extent plus (1 + range_factor) R / |P_u| (|P_v|):
+  // the center is within range_factor R of o, which is R from every vertex.
   const double R = dl.reach * std::hypot(dl.n.x, dl.n.y, dl.n.z);  // range_factor R
+  const double R0 = R / range_factor;                                // R
   const double su = std::hypot(at_mean.pu[0], at_mean.pu[1], at_mean.pu[2]),
                sv = std::hypot(at_mean.pv[0], at_mean.pv[1], at_mean.pv[2]);
   const double umin = std::min({params[0].x, params[1].x, params[2].x}), umax = std::max({params[0].x, params[1].x, params[2].x});
   const double vmin = std::min({params[0].y, params[1].y, params[2].y}), vmax = std::max({params[0].y, params[1].y, params[2].y});
-  const double gu = (umax - umin) + R / su, gv = (vmax - vmin) + R / sv;
+  const double gu = (umax - umin) + (R + R0) / su, gv = (vmax - vmin) + (R + R0) / sv;
   const V3<double> lo{d.u_periodic ? umin - gu : std::max(d.u0, umin - gu),
                       d.v_periodic ? vmin - gv : std::max(d.v0, vmin - gv), -dl.reach};
   const V3<double> hi{d.u_periodic ? umax + gu : std::min(d.u1, umax + gu),
