@@ -67,9 +67,9 @@ std::shared_ptr<const ParametricPatch> wing_patch(int naca, double chord, double
 /// Solver 1 on a patch: the surface circumcenter of t, whose vertices are near P at the parameters
 /// `params` (used to start Newton's method and to place the search window). The answer is the
 /// solution (u, v, s) of P(u, v) = o + s n nearest the triangle's plane among those in the window:
-/// |s| |n| <= range_factor R and (u, v) in the parameter box of `params` grown on every side by
-/// its own extent plus (1 + range_factor) R / |dP/du| (in u) and (1 + range_factor) R / |dP/dv| (in v), at
-/// the parameters' mean, clipped to the domain in its non-periodic directions. `bound` is proven by Krawczyk's operator (the
+/// |s| |n| <= range_factor R, and (u, v) in the parameter box of `params` grown on every side by
+/// its own extent plus (1 + range_factor) R / |dP/du| (in u) and (1 + range_factor) R / |dP/dv|
+/// (in v), at the parameters' mean, clipped to the domain in its non-periodic directions. `bound` is proven by Krawczyk's operator (the
 /// statuses as for implicit surfaces); `parameters` holds (u, v) of the returned point.
 SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t, const std::array<Point2, 3>& params,
                                    double range_factor = 1.0);
