@@ -25,15 +25,17 @@
 //              gq::surface_circumcenter(patch, triangle, params) (patch), range_factor 1.
 // The two loops alternate, R times each (default 3), in thread CPU time; each reports its minimum.
 // "ratio, certified in doubles" times the solves certified in double intervals alone (the issue's
-// figure: when double intervals suffice). "MPFR" are the solves decided only in MPFR intervals (SurfaceCenter::precision > 53, status not
+// figure: when double intervals suffice). The case plane-flat has nearly collinear triangles under
+// the plane z = 1/4 (an expression), which mostly only the MPFR retry decides. "MPFR" are
+// the solves decided only in MPFR intervals (SurfaceCenter::precision > 53, status not
 // uncertain); their mean cost is timed again on their own (the same alternating minimum). The
 // median bound is over the certified solves; "plain off" counts the certified solves whose plain
 // Newton point is more than 1e-9 (absolute) from the certified point, or not finite. For the
 // solves not certified, the info lines say how often plain Newton nevertheless ended on the surface
-// within the range |t| |n| <= R, and how many of those at patch parameters outside the domain (a
-// periodic patch's seam: the window of the patch solver is clipped to the domain).
+// within the range |t| |n| <= R, and how many of those at patch parameters outside the domain.
 //
 // Output: a markdown table on stdout and the machine's line; the checksum on stderr.
+#include <gq/kernel/error.hpp>
 #include <gq/kernel/expression.hpp>
 #include <gq/kernel/geometry.hpp>
 #include <gq/kernel/patch.hpp>
@@ -141,6 +143,7 @@ struct Case {
   std::shared_ptr<const gq::ParametricPatch> patch;
   std::function<Point3(double, double)> param;  // implicit: the parametrization
   gq::PatchDomain domain;                       // the parameters to draw from (before the margin)
+  bool flat = false;  // three points h apart along a parameter line: nearly collinear (the MPFR retry)
   std::string name() const {
     char buf[32];
     std::snprintf(buf, sizeof buf, "/%g", h);
@@ -171,13 +174,25 @@ Triangles make_triangles(const Case& c, std::size_t count, std::uint64_t seed) {
   while (out.tri.size() < count) {
     const Point2 p{rng.between(d.u0 + m, d.u1 - m), rng.between(d.v0 + m, d.v1 - m)};
     const double a = rng.between(0, 2 * pi), b = a + rng.between(pi / 3, 2 * pi / 3);
-    const std::array<Point2, 3> q{p, Point2{p.x + c.h * std::cos(a), p.y + c.h * std::sin(a)},
-                                  Point2{p.x + c.h * std::cos(b), p.y + c.h * std::sin(b)}};
+    std::array<Point2, 3> q{p, Point2{p.x + c.h * std::cos(a), p.y + c.h * std::sin(a)},
+                            Point2{p.x + c.h * std::cos(b), p.y + c.h * std::sin(b)}};
     std::array<Point3, 3> v;
     for (std::size_t i = 0; i < 3; ++i) v[i] = c.patch ? c.patch->point(q[i].x, q[i].y) : c.param(q[i].x, q[i].y);
+    if (c.flat) {  // (0, 0, 0.2), b, and 2 b moved one ulp in x: collinear but for one ulp
+      const double bx = rng.between(0.1, 1), by = rng.between(0.1, 1);
+      const double cx = rng.between(0, 1) < 0.5 ? std::nextafter(2 * bx, 10.0) : std::nextafter(2 * bx, -10.0);
+      v = {Point3{0, 0, 0.2}, Point3{bx, by, 0.2}, Point3{cx, 2 * by, 0.2}};
+    }
     const Triangle3 t{v[0], v[1], v[2]};
     const Vector3 n = gq::cross(t.b - t.a, t.c - t.a);
     if (!(gq::dot(n, n) > 0)) continue;  // (never for these steps; keeps the solvers' precondition)
+    if (c.flat) {  // rounded onto a line: degenerate, which the solver rejects (gq::Error)
+      try {
+        (void)gq::surface_circumcenter(*c.implicit, t);
+      } catch (const gq::Error&) {
+        continue;
+      }
+    }
     out.tri.push_back(t);
     out.params.push_back(q);
   }
@@ -202,6 +217,15 @@ std::vector<Case> all_cases(const std::vector<double>& steps) {
       cs.push_back(c);
     }
   }
+  // Nearly collinear triangles (collinear but for one ulp) under the plane z = 1/4, given as an
+  // expression: the cross product cancels, double intervals cannot prove 2 |n|^2 > 0, and the MPFR
+  // retry decides (as in the tests' flat triangles).
+  Case flat = surfaces[2];
+  flat.surface = "plane-flat";
+  flat.implicit = gq::expression_surface("z - 0.25");
+  flat.h = 0;
+  flat.flat = true;
+  cs.push_back(flat);
   return cs;
 }
 
