@@ -70,8 +70,6 @@ BigInterval fsqrt(const BigInterval& x) { return sqrt(x); }
 BigInterval fabs_of(const BigInterval& x) { return abs(x); }
 
 using detail::Up;
-Up fsin(const Up& x) { return detail::up_sin(x); }
-Up fcos(const Up& x) { return detail::up_cos(x); }
 Up fsqrt(const Up& x) { return x.lo() < 0 ? Up::whole() : sqrt(x); }
 Up fabs_of(const Up& x) { return abs(x); }
 
@@ -83,6 +81,34 @@ class UpwardPatch {
  protected:
   ~UpwardPatch() = default;
 };
+
+// sin and cos of x together: for Up with one switch to rounding to nearest (the C library's
+// functions assume it), not one per function.
+template <class T>
+void sin_cos(const T& x, T& s, T& c) {
+  s = fsin(x);
+  c = fcos(x);
+}
+void sin_cos(const Up& x, Up& s, Up& c) {
+  const detail::RoundNearest nearest;
+  const Interval i = x.interval();
+  s = Up(detail::isin(i));
+  c = Up(detail::icos(i));
+}
+// The same for two arguments.
+template <class T>
+void sin_cos(const T& x, const T& y, T& sx, T& cx, T& sy, T& cy) {
+  sin_cos(x, sx, cx);
+  sin_cos(y, sy, cy);
+}
+void sin_cos(const Up& x, const Up& y, Up& sx, Up& cx, Up& sy, Up& cy) {
+  const detail::RoundNearest nearest;
+  const Interval i = x.interval(), j = y.interval();
+  sx = Up(detail::isin(i));
+  cx = Up(detail::icos(i));
+  sy = Up(detail::isin(j));
+  cy = Up(detail::icos(j));
+}
 
 // Which side of p the number x is on: -1 below, +1 at or above, 0 both (an interval across p).
 int side(double x, double p) { return x < p ? -1 : 1; }
@@ -110,7 +136,9 @@ class Cylinder final : public ParametricPatch, public UpwardPatch {
  private:
   template <class T>
   PatchJet<T> jet_of(const T& u, const T& v) const {
-    const T r(r_), c = fcos(u), s = fsin(u), zero(0.0);
+    T s, c;
+    sin_cos(u, s, c);
+    const T r(r_), zero(0.0);
     return {{r * c, r * s, v}, {zero - r * s, r * c, zero}, {zero, zero, T(1.0)}};
   }
   double r_, h_;
@@ -130,7 +158,9 @@ class TorusPatch final : public ParametricPatch, public UpwardPatch {
  private:
   template <class T>
   PatchJet<T> jet_of(const T& u, const T& v) const {
-    const T R(big_), r(small_), cu = fcos(u), su = fsin(u), cv = fcos(v), sv = fsin(v), zero(0.0);
+    T su, cu, sv, cv;
+    sin_cos(u, v, su, cu, sv, cv);
+    const T R(big_), r(small_), zero(0.0);
     const T ring = R + r * cv;
     return {{ring * cu, ring * su, r * sv},
             {zero - ring * su, ring * cu, zero},
@@ -227,7 +257,9 @@ class SphereCircle final : public SurfaceCurve {
   // circle (on the sphere of radius hypot of the two, within an ulp of r).
   template <class T>
   CurveJet<T> jet_of(const T& s) const {
-    const T a(rs_), c = fcos(s), sn = fsin(s), zero(0.0);
+    T sn, c;
+    sin_cos(s, sn, c);
+    const T a(rs_), zero(0.0);
     return {{a * c, a * sn, T(rc_)}, {zero - a * sn, a * c, zero}};
   }
   double r_, theta_, rs_, rc_;
