@@ -179,17 +179,17 @@ double smallest_angle_degrees(const Triangle3& t) {
 
 BOOST_AUTO_TEST_SUITE(patch_circumcenter_contains_the_true_center)
 
-// Random triangles at four parameter sizes on every built-in patch (2.5 10^4 per class and patch,
-// 10^5 per class in all): every certified center holds the oracle's within its bound; triangles of
-// 20 degrees or more are certified in the classes up to 0.05 on the cylinder and the torus and up
-// to 1e-3 on the wings (whose leading edge has a radius of curvature near 0.016 chord: a step of
-// 0.05 in u there is larger than the surface's feature size, and its line may rightly miss it or
-// cross it twice).
+// Random triangles at four parameter sizes on every built-in patch (10^5 per class and patch, a
+// tenth under AddressSanitizer): every certified center holds the oracle's within its bound.
+// Triangles of 20 degrees or more are certified in the classes up to 0.05 on the cylinder and the
+// torus, and up to 1e-3 on the wings (whose leading edge has a radius of curvature near 0.016
+// chord: a step of 0.05 in u there is larger than the surface's feature size, and its line may
+// rightly miss it or cross it twice).
 BOOST_AUTO_TEST_CASE(random_triangles) {
   Rng rng(41);
   for (const PatchCase& pc : patch_cases()) {
     for (const double size : {1e-6, 1e-3, 0.05, 0.3}) {
-      const std::size_t n = 25000 / count_divisor;
+      const std::size_t n = 100000 / count_divisor;
       std::size_t certified = 0, outside = 0, missing = 0, shapely_other = 0, by[4] = {}, mpfr = 0;
       std::vector<double> relative;
       for (std::size_t i = 0; i < n; ++i) {
