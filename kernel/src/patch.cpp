@@ -40,7 +40,6 @@ namespace gq {
 namespace {
 
 using namespace detail::face;
-using detail::norm_up;
 
 constexpr int retry_bits[] = {128, 256, 512, 1024};
 
@@ -122,18 +121,28 @@ Up join(const Up& a, const Up& b) { return hull(a, b); }
 
 // --- The patches -------------------------------------------------------------------------------------
 
-class Cylinder final : public ParametricPatch, public UpwardPatch {
+// The built-in patches' jets are written once over the number type T (double, Interval,
+// BigInterval, Up), as Derived's jet_of; this base forwards every jet the solvers ask for to it.
+template <class Derived>
+class BuiltinPatch : public ParametricPatch, public UpwardPatch {
+ public:
+  PatchJet<double> jet(double u, double v) const override { return self().jet_of(u, v); }
+  PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return self().jet_of(u, v); }
+  bool has_big_enclosures() const override { return true; }
+  PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return self().jet_of(u, v); }
+  PatchJet<Up> up_jet(const Up& u, const Up& v) const override { return self().jet_of(u, v); }
+
+ private:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
+
+class Cylinder final : public BuiltinPatch<Cylinder> {
  public:
   Cylinder(double r, double h) : r_(r), h_(h) {}
-  PatchJet<double> jet(double u, double v) const override { return jet_of(u, v); }
-  PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
-  bool has_big_enclosures() const override { return true; }
-  PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
-  PatchJet<Up> up_jet(const Up& u, const Up& v) const override { return jet_of(u, v); }
   PatchDomain domain() const override { return {0, 2 * std::numbers::pi, 0, h_, true, false}; }
   std::string describe() const override { return "cylinder(" + number(r_) + "," + number(h_) + ")"; }
 
- private:
+ public:  // (for BuiltinPatch)
   template <class T>
   PatchJet<T> jet_of(const T& u, const T& v) const {
     T s, c;
@@ -141,21 +150,18 @@ class Cylinder final : public ParametricPatch, public UpwardPatch {
     const T r(r_), zero(0.0);
     return {{r * c, r * s, v}, {zero - r * s, r * c, zero}, {zero, zero, T(1.0)}};
   }
+
+ private:
   double r_, h_;
 };
 
-class TorusPatch final : public ParametricPatch, public UpwardPatch {
+class TorusPatch final : public BuiltinPatch<TorusPatch> {
  public:
   TorusPatch(double big, double small, PatchDomain d) : big_(big), small_(small), d_(d) {}
-  PatchJet<double> jet(double u, double v) const override { return jet_of(u, v); }
-  PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
-  bool has_big_enclosures() const override { return true; }
-  PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
-  PatchJet<Up> up_jet(const Up& u, const Up& v) const override { return jet_of(u, v); }
   PatchDomain domain() const override { return d_; }
   std::string describe() const override { return "torus_patch(" + number(big_) + "," + number(small_) + ")"; }
 
- private:
+ public:  // (for BuiltinPatch)
   template <class T>
   PatchJet<T> jet_of(const T& u, const T& v) const {
     T su, cu, sv, cv;
@@ -166,6 +172,8 @@ class TorusPatch final : public ParametricPatch, public UpwardPatch {
             {zero - ring * su, ring * cu, zero},
             {zero - r * sv * cu, zero - r * sv * su, r * cv}};
   }
+
+ private:
   double big_, small_;
   PatchDomain d_;
 };
@@ -176,16 +184,11 @@ class TorusPatch final : public ParametricPatch, public UpwardPatch {
 //   x = xi - ts sin(theta),  y = yc + ts cos(theta),  tan(theta) = g,
 // and their derivatives in u by the chain rule (d(u|u|)/du = 2|u|). The camber is piecewise at
 // xi = p (two parabolas meeting with equal slope); an interval across p takes both pieces' hull.
-class Wing final : public ParametricPatch, public UpwardPatch {
+class Wing final : public BuiltinPatch<Wing> {
  public:
   Wing(int naca, double chord, double span)
       : naca_(naca), m_((naca / 1000) / 100.0), p_(((naca / 100) % 10) / 10.0), t_((naca % 100) / 100.0),
         chord_(chord), span_(span) {}
-  PatchJet<double> jet(double u, double v) const override { return jet_of(u, v); }
-  PatchJet<Interval> jet(const Interval& u, const Interval& v) const override { return jet_of(u, v); }
-  bool has_big_enclosures() const override { return true; }
-  PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return jet_of(u, v); }
-  PatchJet<Up> up_jet(const Up& u, const Up& v) const override { return jet_of(u, v); }
   PatchDomain domain() const override { return {-1, 1, 0, span_}; }
   std::string describe() const override {
     char code[8];
@@ -207,6 +210,7 @@ class Wing final : public ParametricPatch, public UpwardPatch {
     g = T(2.0) * K * (P - xi);
     gp = T(0.0) - T(2.0) * K;
   }
+ public:  // (for BuiltinPatch)
   template <class T>
   PatchJet<T> jet_of(const T& u, const T& v) const {
     const T zero(0.0), one(1.0), two(2.0), c(chord_);
@@ -236,6 +240,8 @@ class Wing final : public ParametricPatch, public UpwardPatch {
     const T dx = two * u - dts * si - ts * dsi, dy = two * u * g + dts * ci + ts * dci;
     return {{c * x, c * y, v}, {c * dx, c * dy, zero}, {zero, zero, one}};
   }
+
+ private:
   int naca_;
   double m_, p_, t_, chord_, span_;
 };
@@ -597,9 +603,8 @@ void patch_answer_from(const ParametricPatch& patch, const Interval box[3], cons
     uv = {newton[0], newton[1]};
     s = newton[2];
   }
-  if (!is_finite(p) || !box[0].contains(p.x) || !box[1].contains(p.y) || !box[2].contains(p.z))
-    p = {box[0].lo() / 2 + box[0].hi() / 2, box[1].lo() / 2 + box[1].hi() / 2, box[2].lo() / 2 + box[2].hi() / 2};
-  out.bound = norm_up(box[0].max_distance(p.x), box[1].max_distance(p.y), box[2].max_distance(p.z));
+  p = detail::inside_or_middle(box, p);
+  out.bound = detail::farthest_in_box(box, p);
   if (!std::isfinite(out.bound)) {
     out.bound = INFINITY;
     out.status = CenterStatus::uncertain;
@@ -945,10 +950,8 @@ void curve_answer(const SurfaceCurve& c, const detail::Roots<I>& r, double mid, 
   const Interval S = outward(*best);
   double s = S.lo() / 2 + S.hi() / 2;
   if (std::isfinite(newton) && S.contains(newton)) s = newton;
-  Point3 p = c.point(s);
-  if (!is_finite(p) || !box[0].contains(p.x) || !box[1].contains(p.y) || !box[2].contains(p.z))
-    p = {box[0].lo() / 2 + box[0].hi() / 2, box[1].lo() / 2 + box[1].hi() / 2, box[2].lo() / 2 + box[2].hi() / 2};
-  out.bound = norm_up(box[0].max_distance(p.x), box[1].max_distance(p.y), box[2].max_distance(p.z));
+  const Point3 p = detail::inside_or_middle(box, c.point(s));
+  out.bound = detail::farthest_in_box(box, p);
   if (!std::isfinite(out.bound)) {
     out.bound = INFINITY;
     out.status = CenterStatus::uncertain;

@@ -36,7 +36,6 @@ namespace gq {
 
 namespace {
 
-using detail::norm_up;
 using detail::Vec3;
 using namespace detail::face;
 using detail::decided;
@@ -57,9 +56,27 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw Error(what);
 }
 
-// The built-in surfaces' enclosures are written once over the interval type I (Interval or
-// BigInterval).
-class Sphere final : public ImplicitSurface, public detail::UpwardSurface {
+// The built-in surfaces' enclosures are written once over the interval type I (Interval,
+// BigInterval, detail::Up), as Derived's value_of and gradient_of; this base forwards every
+// enclosure the solvers ask for to them.
+template <class Derived>
+class BuiltinSurface : public ImplicitSurface, public detail::UpwardSurface {
+ public:
+  using ImplicitSurface::gradient;
+  using ImplicitSurface::value;
+  Interval value(const IntervalBox3& b) const override { return self().value_of(b); }
+  std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return self().gradient_of(b); }
+  bool has_big_enclosures() const override { return true; }
+  BigInterval value(const BigIntervalBox3& b) const override { return self().value_of(b); }
+  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return self().gradient_of(b); }
+  detail::Up up_value(const IBox3<detail::Up>& b) const override { return self().value_of(b); }
+  std::array<detail::Up, 3> up_gradient(const IBox3<detail::Up>& b) const override { return self().gradient_of(b); }
+
+ private:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
+
+class Sphere final : public BuiltinSurface<Sphere> {
  public:
   Sphere(double r, const Point3& c) : r_(r), c_(c) {}
   double value(const Point3& p) const override {
@@ -67,16 +84,9 @@ class Sphere final : public ImplicitSurface, public detail::UpwardSurface {
     return x * x + y * y + z * z - r_ * r_;
   }
   Vector3 gradient(const Point3& p) const override { return {2 * (p.x - c_.x), 2 * (p.y - c_.y), 2 * (p.z - c_.z)}; }
-  Interval value(const IntervalBox3& b) const override { return value_of(b); }
-  std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return gradient_of(b); }
-  bool has_big_enclosures() const override { return true; }
-  BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
-  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
-  detail::Up up_value(const IBox3<detail::Up>& b) const override { return value_of(b); }
-  std::array<detail::Up, 3> up_gradient(const IBox3<detail::Up>& b) const override { return gradient_of(b); }
   std::string describe() const override { return "sphere(" + number(r_) + ")"; }
 
- private:
+ public:  // (for BuiltinSurface)
   template <class I>
   I value_of(const IBox3<I>& b) const {
     return square(b.x - I(c_.x)) + square(b.y - I(c_.y)) + square(b.z - I(c_.z)) - I(r_) * I(r_);
@@ -85,11 +95,13 @@ class Sphere final : public ImplicitSurface, public detail::UpwardSurface {
   std::array<I, 3> gradient_of(const IBox3<I>& b) const {
     return {I(2.0) * (b.x - I(c_.x)), I(2.0) * (b.y - I(c_.y)), I(2.0) * (b.z - I(c_.z))};
   }
+
+ private:
   double r_;
   Point3 c_;
 };
 
-class Ellipsoid final : public ImplicitSurface, public detail::UpwardSurface {
+class Ellipsoid final : public BuiltinSurface<Ellipsoid> {
  public:
   Ellipsoid(double a, double b, double c) : a_(a), b_(b), c_(c) {}
   double value(const Point3& p) const override {
@@ -99,16 +111,9 @@ class Ellipsoid final : public ImplicitSurface, public detail::UpwardSurface {
   Vector3 gradient(const Point3& p) const override {
     return {2 * p.x / (a_ * a_), 2 * p.y / (b_ * b_), 2 * p.z / (c_ * c_)};
   }
-  Interval value(const IntervalBox3& b) const override { return value_of(b); }
-  std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return gradient_of(b); }
-  bool has_big_enclosures() const override { return true; }
-  BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
-  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
-  detail::Up up_value(const IBox3<detail::Up>& b) const override { return value_of(b); }
-  std::array<detail::Up, 3> up_gradient(const IBox3<detail::Up>& b) const override { return gradient_of(b); }
   std::string describe() const override { return "ellipsoid(" + number(a_) + "," + number(b_) + "," + number(c_) + ")"; }
 
- private:
+ public:  // (for BuiltinSurface)
   template <class I>
   I value_of(const IBox3<I>& b) const {
     return square(b.x / I(a_)) + square(b.y / I(b_)) + square(b.z / I(c_)) - I(1.0);
@@ -118,10 +123,12 @@ class Ellipsoid final : public ImplicitSurface, public detail::UpwardSurface {
     const I two(2.0);
     return {two * b.x / square(I(a_)), two * b.y / square(I(b_)), two * b.z / square(I(c_))};
   }
+
+ private:
   double a_, b_, c_;
 };
 
-class Torus final : public ImplicitSurface, public detail::UpwardSurface {
+class Torus final : public BuiltinSurface<Torus> {
  public:
   Torus(double big, double small) : big_(big), small_(small) {}
   double value(const Point3& p) const override {
@@ -133,16 +140,9 @@ class Torus final : public ImplicitSurface, public detail::UpwardSurface {
     const double r2 = 8 * big_ * big_;
     return {4 * s * p.x - r2 * p.x, 4 * s * p.y - r2 * p.y, 4 * s * p.z};
   }
-  Interval value(const IntervalBox3& b) const override { return value_of(b); }
-  std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return gradient_of(b); }
-  bool has_big_enclosures() const override { return true; }
-  BigInterval value(const BigIntervalBox3& b) const override { return value_of(b); }
-  std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return gradient_of(b); }
-  detail::Up up_value(const IBox3<detail::Up>& b) const override { return value_of(b); }
-  std::array<detail::Up, 3> up_gradient(const IBox3<detail::Up>& b) const override { return gradient_of(b); }
   std::string describe() const override { return "torus(" + number(big_) + "," + number(small_) + ")"; }
 
- private:
+ public:  // (for BuiltinSurface)
   template <class I>
   I value_of(const IBox3<I>& b) const {
     const I xy = square(b.x) + square(b.y);
@@ -155,6 +155,8 @@ class Torus final : public ImplicitSurface, public detail::UpwardSurface {
     const I k = I(4.0) * s - I(8.0) * square(I(big_));
     return {k * b.x, k * b.y, I(4.0) * s * b.z};
   }
+
+ private:
   double big_, small_;
 };
 
@@ -204,15 +206,15 @@ struct LineFunction {
 
 // The answer from the proven enclosure t of the root (the nearest of `roots` roots) and the box it
 // gives in space: the point (Newton's when u is in t, else the box's middle) and the bound.
-void answer_from(const Interval& bx, const Interval& by, const Interval& bz, const Interval& t, std::size_t roots,
-                 double u, const Point3& o, const Vector3& n, SurfaceCenter& out) {
+void answer_from(const Interval box[3], const Interval& t, std::size_t roots, double u, const Point3& o,
+                 const Vector3& n, SurfaceCenter& out) {
   Point3 p = o + u * n;
   double pt = u;
   if (!(std::isfinite(u) && t.contains(u) && is_finite(p))) {
-    p = {bx.lo() / 2 + bx.hi() / 2, by.lo() / 2 + by.hi() / 2, bz.lo() / 2 + bz.hi() / 2};
+    p = detail::box_middle(box);
     pt = t.lo() / 2 + t.hi() / 2;
   }
-  out.bound = norm_up(bx.max_distance(p.x), by.max_distance(p.y), bz.max_distance(p.z));
+  out.bound = detail::farthest_in_box(box, p);
   if (!std::isfinite(out.bound) || !is_finite(p)) {
     out.bound = std::numeric_limits<double>::infinity();
     out.status = CenterStatus::uncertain;
@@ -233,8 +235,9 @@ void answer(const Line<I>& l, const Roots<I>& r, double u, const Point3& o, cons
   const I* best = &r.found.front();
   for (const I& f : r.found)
     if (nearest(f) < nearest(*best)) best = &f;
-  const IBox3<I> box = along(l, *best);
-  answer_from(outward(box.x), outward(box.y), outward(box.z), outward(*best), r.found.size(), u, o, n, out);
+  const IBox3<I> b = along(l, *best);
+  const Interval box[3] = {outward(b.x), outward(b.y), outward(b.z)};
+  answer_from(box, outward(*best), r.found.size(), u, o, n, out);
 }
 
 // The fast path, with the rounding mode upward for its interval arithmetic (detail/upward.hpp):

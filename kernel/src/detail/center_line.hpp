@@ -82,6 +82,21 @@ inline DoubleLine double_line(const Triangle3& t, double range_factor, const cha
   return l;
 }
 
+// The middle of the box b (three coordinate intervals).
+inline Point3 box_middle(const Interval b[3]) {
+  return {b[0].lo() / 2 + b[0].hi() / 2, b[1].lo() / 2 + b[1].hi() / 2, b[2].lo() / 2 + b[2].hi() / 2};
+}
+// p, unless it is not finite or outside the box b: then b's middle. The solvers' returned point.
+inline Point3 inside_or_middle(const Interval b[3], const Point3& p) {
+  if (is_finite(p) && b[0].contains(p.x) && b[1].contains(p.y) && b[2].contains(p.z)) return p;
+  return box_middle(b);
+}
+// The largest distance from p to a point of the box b, rounded up: the solvers' proven bound
+// when b holds the exact answer.
+inline double farthest_in_box(const Interval b[3], const Point3& p) {
+  return norm_up(b[0].max_distance(p.x), b[1].max_distance(p.y), b[2].max_distance(p.z));
+}
+
 // Throws gq::Error naming `who` if the vertices are collinear (decided exactly).
 inline void require_not_collinear(const Triangle3& t, const char* who) {
   if (collinear(t)) throw Error(std::string(who) + ": the triangle is degenerate (its vertices are collinear)");
