@@ -87,7 +87,7 @@ LineD line_of_centers(const Triangle3& t) {
 // The stopping rule is the library's (kernel/src/surface.cpp): the step at the rounding of the
 // point's coordinates, 2^-51 (max |o_i| / |n| + |t|), or no longer shrinking after three steps.
 double plain_implicit(const gq::ImplicitSurface& s, const LineD& l) {
-  const double scale = std::max({std::fabs(l.o.x), std::fabs(l.o.y), std::fabs(l.o.z)}) / gq::length(l.n);
+  const double scale = std::max({std::fabs(l.o.x), std::fabs(l.o.y), std::fabs(l.o.z)}) / std::sqrt(gq::dot(l.n, l.n));
   double t = 0.0, last = INFINITY;
   for (int k = 0; k < 60; ++k) {
     const Point3 p = l.o + t * l.n;

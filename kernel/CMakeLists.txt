@@ -24,7 +24,8 @@ function(gq_add_kernel_library target counting)
   gq_exact_fp(${target})
   # The certified surface solvers switch the rounding mode upward for their fast path
   # (src/detail/upward.hpp): no floating-point operation may be folded or moved across the switch.
-  target_compile_options(${target} PRIVATE -frounding-math)
+  # -fno-math-errno: sqrt is one instruction (the kernel never reads errno; results are unchanged).
+  target_compile_options(${target} PRIVATE -frounding-math -fno-math-errno)
 endfunction()
 
 if(GQ_STAGE_COUNTERS)

@@ -563,6 +563,7 @@ class ExpressionSurface final : public ImplicitSurface, public detail::UpwardSur
   bool has_big_enclosures() const override { return true; }
   BigInterval value(const BigIntervalBox3& b) const override { return f_.value(b); }
   std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return f_.gradient(b); }
+  const detail::UpwardSurface* upward() const noexcept override { return this; }
   Up up_value(const IBox3<Up>& b) const override {
     const Up v[3] = {b.x, b.y, b.z};
     return run(f_.program(), v);

@@ -59,8 +59,6 @@ double fsin(double x) { return std::sin(x); }
 double fcos(double x) { return std::cos(x); }
 double fsqrt(double x) { return std::sqrt(x); }
 double fabs_of(double x) { return std::fabs(x); }
-Interval fsin(const Interval& x) { return detail::isin(x); }
-Interval fcos(const Interval& x) { return detail::icos(x); }
 Interval fsqrt(const Interval& x) { return detail::isqrt(x); }
 Interval fabs_of(const Interval& x) { return abs(x); }
 BigInterval fsin(const BigInterval& x) { return sin(x); }
@@ -72,14 +70,7 @@ using detail::Up;
 Up fsqrt(const Up& x) { return x.lo() < 0 ? Up::whole() : sqrt(x); }
 Up fabs_of(const Up& x) { return abs(x); }
 
-// A patch that also evaluates with the rounding mode upward (the built-in ones): the fast path.
-class UpwardPatch {
- public:
-  virtual PatchJet<Up> up_jet(const Up& u, const Up& v) const = 0;
-
- protected:
-  ~UpwardPatch() = default;
-};
+using detail::UpwardPatch;
 
 // sin and cos of x together: for Up with one switch to rounding to nearest (the C library's
 // functions assume it), not one per function.
@@ -88,11 +79,13 @@ void sin_cos(const T& x, T& s, T& c) {
   s = fsin(x);
   c = fcos(x);
 }
+void sin_cos(const Interval& x, Interval& s, Interval& c) { detail::isincos(x, s, c); }
 void sin_cos(const Up& x, Up& s, Up& c) {
   const detail::RoundNearest nearest;
-  const Interval i = x.interval();
-  s = Up(detail::isin(i));
-  c = Up(detail::icos(i));
+  Interval si, ci;
+  detail::isincos(x.interval(), si, ci);
+  s = Up(si);
+  c = Up(ci);
 }
 // The same for two arguments.
 template <class T>
@@ -102,11 +95,13 @@ void sin_cos(const T& x, const T& y, T& sx, T& cx, T& sy, T& cy) {
 }
 void sin_cos(const Up& x, const Up& y, Up& sx, Up& cx, Up& sy, Up& cy) {
   const detail::RoundNearest nearest;
-  const Interval i = x.interval(), j = y.interval();
-  sx = Up(detail::isin(i));
-  cx = Up(detail::icos(i));
-  sy = Up(detail::isin(j));
-  cy = Up(detail::icos(j));
+  Interval a, b, c, d;
+  detail::isincos(x.interval(), a, b);
+  detail::isincos(y.interval(), c, d);
+  sx = Up(a);
+  cx = Up(b);
+  sy = Up(c);
+  cy = Up(d);
 }
 
 // Which side of p the number x is on: -1 below, +1 at or above, 0 both (an interval across p).
@@ -131,6 +126,7 @@ class BuiltinPatch : public ParametricPatch, public UpwardPatch {
   bool has_big_enclosures() const override { return true; }
   PatchJet<BigInterval> jet(const BigInterval& u, const BigInterval& v) const override { return self().jet_of(u, v); }
   PatchJet<Up> up_jet(const Up& u, const Up& v) const override { return self().jet_of(u, v); }
+  const UpwardPatch* upward() const noexcept override { return this; }
 
  private:
   const Derived& self() const { return static_cast<const Derived&>(*this); }
@@ -330,7 +326,7 @@ PatchJet<I> patch_jet(const ParametricPatch& p, const I& u, const I& v) {
   return p.jet(u, v);
 }
 PatchJet<detail::Up> patch_jet(const ParametricPatch& p, const detail::Up& u, const detail::Up& v) {
-  return dynamic_cast<const UpwardPatch&>(p).up_jet(u, v);
+  return detail::Upward::of(p)->up_jet(u, v);  // (only for patches that have it: the fast path's)
 }
 
 // The patch system's residual and Jacobian over the box w = (u, v, s), for the line l.
@@ -691,10 +687,11 @@ bool exclude(const PatchSystem<I>& f, const V3<I>& w, std::size_t& budget, doubl
 // its Jacobian enclosure is regular (at most one root); otherwise, when a box B around X is regular
 // and the rest of the window, cut into six boxes around B, is proven free of roots. Writes the
 // center's box and the root's enclosure (exact conversions); false leaves it to the general search.
-bool fast_patch_proof(const ParametricPatch& s, const Triangle3& t, const V3<double>& lo, const V3<double>& hi,
-                      const V3<double>& newton, const V3<double>& scale, Interval box[3], Interval root[3]) {
+bool fast_patch_proof(const ParametricPatch& s, const Triangle3& t, const detail::DoubleLine& dl,
+                      const V3<double>& lo, const V3<double>& hi, const V3<double>& newton, const V3<double>& scale,
+                      Interval box[3], Interval root[3]) {
   const detail::RoundUpward upward;
-  const detail::Line<Up> l = detail::enclose_line<Up>(t);
+  const detail::Line<Up> l = dl.bounded ? detail::bounded_line(dl) : detail::enclose_line<Up>(t);
   if (l.den.sign() != UncertainSign::positive) return false;
   const PatchSystem<Up> f{s, l};
   const V3<Up> window{Up(lo[0], hi[0]), Up(lo[1], hi[1]), Up(lo[2], hi[2])};
@@ -743,6 +740,189 @@ bool fast_patch_proof(const ParametricPatch& s, const Triangle3& t, const V3<dou
   }
   if (!center_box(s, l, *found, box)) return false;
   for (std::size_t i = 0; i < 3; ++i) root[i] = (*found)[i].interval();
+  return true;
+}
+
+// The equidistance system of the fast path (with the rounding mode upward): the center is the
+// point P(u, v) equidistant from a, b and c (|P - a|^2 - |P - b|^2 = 2B . (P - a) - |B|^2), the
+// root of
+//   H(u, v) = (2B . (P - a) - |B|^2, 2C . (P - a) - |C|^2),   B = b - a, C = c - a (exact data),
+// with Jacobian J = [2B . P_u, 2B . P_v; 2C . P_u, 2C . P_v]. Y is the inverse of J's middle at
+// Newton's w0 = (u0, v0); Krawczyk's operator over a box X holding w0 is
+//   K(X) = w0 - Y H(w0) + (I - Y J(X)) (X - w0).
+// By the mean value form, every root in X lies in K(X); K(X) strictly inside X proves exactly one
+// root in X.
+struct Equidistant {
+  const ParametricPatch& patch;
+  Up ax, ay, az;
+  V3<Up> B, C;
+  Up b2, c2;
+  double w0[2];
+  double y[2][2];
+  Up z[2];  // Y H(w0)
+
+  Equidistant(const ParametricPatch& s, const Triangle3& t, double u0, double v0)
+      : patch(s), ax(t.a.x), ay(t.a.y), az(t.a.z), B{Up(t.b.x) - ax, Up(t.b.y) - ay, Up(t.b.z) - az},
+        C{Up(t.c.x) - ax, Up(t.c.y) - ay, Up(t.c.z) - az}, b2(square(B[0]) + square(B[1]) + square(B[2])),
+        c2(square(C[0]) + square(C[1]) + square(C[2])), w0{u0, v0}, y{}, z{} {}
+  static Up dot(const V3<Up>& x, const Up& p0, const Up& p1, const Up& p2) { return x[0] * p0 + x[1] * p1 + x[2] * p2; }
+  static double mid(const Up& x) { return x.lo() / 2 + x.hi() / 2; }
+  // H over the box of the jet j (from its P).
+  std::array<Up, 2> residual(const PatchJet<Up>& j) const {
+    const Up dx = j.p[0] - ax, dy = j.p[1] - ay, dz = j.p[2] - az;
+    const Up hb = dot(B, dx, dy, dz), hc = dot(C, dx, dy, dz);
+    return {(hb + hb) - b2, (hc + hc) - c2};
+  }
+  // Y and Y H(w0) from the jet at w0; false when J's middle is singular.
+  bool prepare(const PatchJet<Up>& j0) {
+    const double pu[3] = {mid(j0.pu[0]), mid(j0.pu[1]), mid(j0.pu[2])}, pv[3] = {mid(j0.pv[0]), mid(j0.pv[1]), mid(j0.pv[2])};
+    const double bm[3] = {mid(B[0]), mid(B[1]), mid(B[2])}, cm[3] = {mid(C[0]), mid(C[1]), mid(C[2])};
+    const double j00 = 2 * (bm[0] * pu[0] + bm[1] * pu[1] + bm[2] * pu[2]), j01 = 2 * (bm[0] * pv[0] + bm[1] * pv[1] + bm[2] * pv[2]);
+    const double j10 = 2 * (cm[0] * pu[0] + cm[1] * pu[1] + cm[2] * pu[2]), j11 = 2 * (cm[0] * pv[0] + cm[1] * pv[1] + cm[2] * pv[2]);
+    const double det = j00 * j11 - j01 * j10;
+    if (!(std::isfinite(det) && det != 0.0)) return false;
+    y[0][0] = j11 / det, y[0][1] = -j01 / det, y[1][0] = -j10 / det, y[1][1] = j00 / det;
+    const std::array<Up, 2> h = residual(j0);
+    z[0] = scaled(h[0], y[0][0]) + scaled(h[1], y[0][1]);
+    z[1] = scaled(h[0], y[1][0]) + scaled(h[1], y[1][1]);
+    return true;
+  }
+  // K over the box (U, V) (holding w0) from the jet j over it, and q = ||I - Y J(X)||_inf.
+  void krawczyk(const Up& U, const Up& V, const PatchJet<Up>& j, Up& k0, Up& k1, double& q) const {
+    const Up a00 = dot(B, j.pu[0], j.pu[1], j.pu[2]), a01 = dot(B, j.pv[0], j.pv[1], j.pv[2]);
+    const Up a10 = dot(C, j.pu[0], j.pu[1], j.pu[2]), a11 = dot(C, j.pv[0], j.pv[1], j.pv[2]);
+    const Up J00 = a00 + a00, J01 = a01 + a01, J10 = a10 + a10, J11 = a11 + a11;
+    const Up m00 = Up(1.0) - (scaled(J00, y[0][0]) + scaled(J10, y[0][1]));
+    const Up m01 = Up(0.0) - (scaled(J01, y[0][0]) + scaled(J11, y[0][1]));
+    const Up m10 = Up(0.0) - (scaled(J00, y[1][0]) + scaled(J10, y[1][1]));
+    const Up m11 = Up(1.0) - (scaled(J01, y[1][0]) + scaled(J11, y[1][1]));
+    const Up du = U - Up(w0[0]), dv = V - Up(w0[1]);
+    k0 = Up(w0[0]) - z[0] + (m00 * du + m01 * dv);
+    k1 = Up(w0[1]) - z[1] + (m10 * du + m11 * dv);
+    const auto mag = [](const Up& x) { return std::max(std::fabs(x.lo()), std::fabs(x.hi())); };
+    q = std::max(mag(m00) + mag(m01), mag(m10) + mag(m11));
+  }
+  // No root in the box (U, V): H's enclosure misses 0, first as evaluated over the box, then in
+  // the mean value form H(m) + J(box) (box - m) about the box's middle m; else the box is cut in
+  // halves (along the side widest relative to `extent`), up to `budget` jets in all.
+  bool exclude(const Up& U, const Up& V, const double extent[2], int& budget) const {
+    std::vector<std::array<Up, 2>> todo{{U, V}};
+    while (!todo.empty()) {
+      if ((budget -= 2) < 0) return false;
+      const std::array<Up, 2> box = todo.back();
+      todo.pop_back();
+      const PatchJet<Up> j = patch_jet(patch, box[0], box[1]);
+      const std::array<Up, 2> h = residual(j);
+      if (!detail::zero_in(h[0]) || !detail::zero_in(h[1])) continue;
+      const double mu = mid(box[0]), mv = mid(box[1]);
+      const std::array<Up, 2> hm = residual(patch_jet(patch, Up(mu), Up(mv)));
+      const Up du = box[0] - Up(mu), dv = box[1] - Up(mv);
+      const Up a00 = dot(B, j.pu[0], j.pu[1], j.pu[2]), a01 = dot(B, j.pv[0], j.pv[1], j.pv[2]);
+      const Up a10 = dot(C, j.pu[0], j.pu[1], j.pu[2]), a11 = dot(C, j.pv[0], j.pv[1], j.pv[2]);
+      const Up c0 = hm[0] + (a00 + a00) * du + (a01 + a01) * dv, c1 = hm[1] + (a10 + a10) * du + (a11 + a11) * dv;
+      if (!detail::zero_in(c0) || !detail::zero_in(c1)) continue;
+      const std::size_t side = width_of(box[0]) / extent[0] >= width_of(box[1]) / extent[1] ? 0 : 1;
+      const double m = mid(box[side]);
+      if (!(m > box[side].lo() && m < box[side].hi())) return false;
+      std::array<Up, 2> a = box, b = box;
+      a[side] = Up(box[side].lo(), m);
+      b[side] = Up(m, box[side].hi());
+      todo.push_back(a);
+      todo.push_back(b);
+    }
+    return true;
+  }
+};
+
+// The fast path, with the rounding mode upward, on the window W x T (W the (u, v) box):
+//   - K(W) strictly inside W: one root in W (when K is not inside, every root is still in K, so W
+//     shrinks to K's common part with it and the test repeats, a few times while it shrinks);
+//   - otherwise a box R about w0 with K(R) strictly inside R (the largest of w0 -+ 0.35 2^-k W's
+//     extent, k = 0, 1, 2, ...: one root in R), and the rest of W, in four boxes around R, proven
+//     free of roots (exclude()).
+// With the root w* in the proven box X and q = ||I - Y J(X)||_inf < 1, the mean value form
+// w* - w0 = -Y H(w0) + (I - Y J~)(w* - w0) gives |w* - w0|_inf <= |Y H(w0)|_inf / (1 - q) =: delta
+// (else delta from K(X) itself). Every root of H in W is the (u, v) of one center in W x R (a center
+// is on the line), so W x T holds exactly that center when its t = n* . (x* - o*) / |n*|^2,
+// enclosed over the center's box, lies strictly inside T. The center's box: P(w0)'s enclosure
+// grown by (|P_u| + |P_v|) delta per coordinate (over X). Two jets (at w0 and over W) when K(W) is
+// inside W at once. Writes the answer; false leaves it to the general search.
+[[gnu::flatten]] bool fast_equidistant(const ParametricPatch& s, const Triangle3& t, const detail::DoubleLine& dl,
+                                       const V3<double>& lo, const V3<double>& hi, const V3<double>& newton,
+                                       SurfaceCenter& out) {
+  if (!dl.bounded) return false;
+  const detail::RoundUpward upward;
+  Equidistant e(s, t, newton[0], newton[1]);
+  const PatchJet<Up> j0 = patch_jet(s, Up(newton[0]), Up(newton[1]));
+  if (!e.prepare(j0)) return false;
+  const auto holds_w0 = [&](double ul, double uh, double vl, double vh) {
+    return ul <= newton[0] && newton[0] <= uh && vl <= newton[1] && newton[1] <= vh;
+  };
+  Up U(lo[0], hi[0]), V(lo[1], hi[1]), k0, k1;
+  PatchJet<Up> jx = patch_jet(s, U, V);
+  double q = INFINITY;
+  bool proven = false;
+  for (int round = 0; round < 4; ++round) {
+    e.krawczyk(U, V, jx, k0, k1, q);
+    if (detail::inside(k0, U) && detail::inside(k1, V)) {
+      proven = true;
+      break;
+    }
+    const double ul = std::max(U.lo(), k0.lo()), uh = std::min(U.hi(), k0.hi());
+    const double vl = std::max(V.lo(), k1.lo()), vh = std::min(V.hi(), k1.hi());
+    if (!holds_w0(ul, uh, vl, vh)) return false;
+    if (uh - ul > 0.9 * (U.hi() - U.lo()) && vh - vl > 0.9 * (V.hi() - V.lo())) break;  // not shrinking
+    U = Up(ul, uh);
+    V = Up(vl, vh);
+    jx = patch_jet(s, U, V);
+  }
+  if (!proven) {
+    // A regular box R about w0, then the rest of the window (U, V) excluded.
+    const double extent[2] = {U.hi() - U.lo(), V.hi() - V.lo()};
+    Up RU, RV;
+    for (double k = 0.35; k > 0x1p-30 && !proven; k *= 0.5) {
+      RU = Up(std::max(U.lo(), -((-newton[0]) + k * extent[0])), std::min(U.hi(), newton[0] + k * extent[0]));
+      RV = Up(std::max(V.lo(), -((-newton[1]) + k * extent[1])), std::min(V.hi(), newton[1] + k * extent[1]));
+      jx = patch_jet(s, RU, RV);
+      e.krawczyk(RU, RV, jx, k0, k1, q);
+      proven = detail::inside(k0, RU) && detail::inside(k1, RV);
+    }
+    if (!proven) return false;
+    int budget = 32;
+    if (U.lo() < RU.lo() && !e.exclude(Up(U.lo(), RU.lo()), V, extent, budget)) return false;
+    if (RU.hi() < U.hi() && !e.exclude(Up(RU.hi(), U.hi()), V, extent, budget)) return false;
+    if (V.lo() < RV.lo() && !e.exclude(RU, Up(V.lo(), RV.lo()), extent, budget)) return false;
+    if (RV.hi() < V.hi() && !e.exclude(RU, Up(RV.hi(), V.hi()), extent, budget)) return false;
+  }
+  // delta: from q when below 1, else from K itself.
+  const auto mag = [](const Up& x) { return std::max(std::fabs(x.lo()), std::fabs(x.hi())); };
+  double delta = std::max({k0.hi() - newton[0], newton[0] - k0.lo(), k1.hi() - newton[1], newton[1] - k1.lo()});
+  if (q < 1) delta = std::min(delta, std::max(mag(e.z[0]), mag(e.z[1])) / (-(q - 1)));  // (-(q - 1) <= 1 - q)
+  // The center's box (jx is over the proven box, which holds w0 and w*), and t over it.
+  Up x[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double reach = (mag(jx.pu[i]) + mag(jx.pv[i])) * delta;
+    x[i] = j0.p[i] + Up(-reach, reach);
+  }
+  const detail::Line<Up> l = detail::bounded_line(dl);
+  const Up num = l.n.x * (x[0] - l.o.x) + l.n.y * (x[1] - l.o.y) + l.n.z * (x[2] - l.o.z);
+  const Up tt = num / (square(l.n.x) + square(l.n.y) + square(l.n.z));
+  if (!(detail::inside(tt, Up(lo[2], hi[2])))) return false;
+  // The point: P(w0)'s middle (inside the box); the bound: the farthest corner, rounded up.
+  const Point3 p{Equidistant::mid(j0.p[0]), Equidistant::mid(j0.p[1]), Equidistant::mid(j0.p[2])};
+  double far[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double pi = (&p.x)[i];
+    if (!(x[i].lo() <= pi && pi <= x[i].hi())) return false;
+    far[i] = std::max(x[i].hi() - pi, pi - x[i].lo());
+  }
+  const double bound = std::sqrt(far[0] * far[0] + far[1] * far[1] + far[2] * far[2]);
+  if (!std::isfinite(bound)) return false;
+  out.point = p;
+  out.bound = bound;
+  out.parameters = {newton[0], newton[1]};
+  out.t = newton[2];
+  out.status = CenterStatus::certified;
   return true;
 }
 
@@ -835,7 +1015,7 @@ SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t,
   bool newton_ok = false;
   double last = INFINITY;
   for (int k = 0; k < 40; ++k) {
-    const PatchJet<double> j = s.jet(w[0], w[1]);
+    const PatchJet<double> j = k == 0 ? at_mean : s.jet(w[0], w[1]);
     const M3<double> jac{{{j.pu[0], j.pv[0], -dl.n.x}, {j.pu[1], j.pv[1], -dl.n.y}, {j.pu[2], j.pv[2], -dl.n.z}}};
     const V3<double> res{j.p[0] - dl.o.x - w[2] * dl.n.x, j.p[1] - dl.o.y - w[2] * dl.n.y, j.p[2] - dl.o.z - w[2] * dl.n.z};
     const std::optional<M3<double>> y = inverse(jac);
@@ -858,10 +1038,14 @@ SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t,
 
   // The window: the parameters' box grown by its extent plus (1 + range_factor) R / |P_u| (|P_v|):
   // the center is within range_factor R of o, which is R from every vertex.
-  const double R = dl.reach * std::hypot(dl.n.x, dl.n.y, dl.n.z);  // range_factor R
-  const double R0 = R / range_factor;                                // R
-  const double su = std::hypot(at_mean.pu[0], at_mean.pu[1], at_mean.pu[2]),
-               sv = std::hypot(at_mean.pv[0], at_mean.pv[1], at_mean.pv[2]);
+  // (The norms by sqrt, by hypot where a square may leave the normal range.)
+  const auto norm = [](double x, double y, double z) {
+    const double q = x * x + y * y + z * z;
+    return q > 0x1p-1000 && q < 0x1p1000 ? std::sqrt(q) : std::hypot(x, y, z);
+  };
+  const double R = dl.reach * norm(dl.n.x, dl.n.y, dl.n.z);  // range_factor R
+  const double R0 = R / range_factor;                        // R
+  const double su = norm(at_mean.pu[0], at_mean.pu[1], at_mean.pu[2]), sv = norm(at_mean.pv[0], at_mean.pv[1], at_mean.pv[2]);
   const double umin = std::min({params[0].x, params[1].x, params[2].x}), umax = std::max({params[0].x, params[1].x, params[2].x});
   const double vmin = std::min({params[0].y, params[1].y, params[2].y}), vmax = std::max({params[0].y, params[1].y, params[2].y});
   const double gu = (umax - umin) + (R + R0) / su, gv = (vmax - vmin) + (R + R0) / sv;
@@ -873,11 +1057,12 @@ SurfaceCenter surface_circumcenter(const ParametricPatch& s, const Triangle3& t,
   const V3<double> scale{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
 
   // The fast path (the built-in patches evaluate with the rounding mode upward).
-  if (newton_ok && dynamic_cast<const UpwardPatch*>(&s) != nullptr) {
+  if (newton_ok && detail::Upward::of(s) != nullptr) {
     bool in_window = true;
     for (std::size_t i = 0; i < 3; ++i) in_window = in_window && lo[i] <= w[i] && w[i] <= hi[i];
     Interval box[3], root[3];
-    if (in_window && fast_patch_proof(s, t, lo, hi, w, scale, box, root)) {
+    if (in_window && fast_equidistant(s, t, dl, lo, hi, w, out)) return out;
+    if (in_window && fast_patch_proof(s, t, dl, lo, hi, w, scale, box, root)) {
       patch_answer_from(s, box, root[0], root[1], root[2], 1, w, newton_ok, out);
       return out;
     }

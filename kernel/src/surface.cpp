@@ -71,6 +71,12 @@ class BuiltinSurface : public ImplicitSurface, public detail::UpwardSurface {
   std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const override { return self().gradient_of(b); }
   detail::Up up_value(const IBox3<detail::Up>& b) const override { return self().value_of(b); }
   std::array<detail::Up, 3> up_gradient(const IBox3<detail::Up>& b) const override { return self().gradient_of(b); }
+  void up_gradient_and_value(const IBox3<detail::Up>& gb, const IBox3<detail::Up>& vb, std::array<detail::Up, 3>& gradient,
+                             detail::Up& value) const override {
+    gradient = self().gradient_of(gb);
+    value = self().value_of(vb);
+  }
+  const detail::UpwardSurface* upward() const noexcept override { return this; }
 
  private:
   const Derived& self() const { return static_cast<const Derived&>(*this); }
@@ -78,6 +84,8 @@ class BuiltinSurface : public ImplicitSurface, public detail::UpwardSurface {
 
 class Sphere final : public BuiltinSurface<Sphere> {
  public:
+  using BuiltinSurface::gradient;  // (the enclosures' overloads, next to the doubles' below)
+  using BuiltinSurface::value;
   Sphere(double r, const Point3& c) : r_(r), c_(c) {}
   double value(const Point3& p) const override {
     const double x = p.x - c_.x, y = p.y - c_.y, z = p.z - c_.z;
@@ -89,11 +97,12 @@ class Sphere final : public BuiltinSurface<Sphere> {
  public:  // (for BuiltinSurface)
   template <class I>
   I value_of(const IBox3<I>& b) const {
-    return square(b.x - I(c_.x)) + square(b.y - I(c_.y)) + square(b.z - I(c_.z)) - I(r_) * I(r_);
+    return square(b.x - I(c_.x)) + square(b.y - I(c_.y)) + square(b.z - I(c_.z)) - square(I(r_));
   }
   template <class I>
   std::array<I, 3> gradient_of(const IBox3<I>& b) const {
-    return {I(2.0) * (b.x - I(c_.x)), I(2.0) * (b.y - I(c_.y)), I(2.0) * (b.z - I(c_.z))};
+    const I x = b.x - I(c_.x), y = b.y - I(c_.y), z = b.z - I(c_.z);
+    return {x + x, y + y, z + z};  // (doubling is exact)
   }
 
  private:
@@ -103,6 +112,8 @@ class Sphere final : public BuiltinSurface<Sphere> {
 
 class Ellipsoid final : public BuiltinSurface<Ellipsoid> {
  public:
+  using BuiltinSurface::gradient;  // (the enclosures' overloads, next to the doubles' below)
+  using BuiltinSurface::value;
   Ellipsoid(double a, double b, double c) : a_(a), b_(b), c_(c) {}
   double value(const Point3& p) const override {
     const double x = p.x / a_, y = p.y / b_, z = p.z / c_;
@@ -130,6 +141,8 @@ class Ellipsoid final : public BuiltinSurface<Ellipsoid> {
 
 class Torus final : public BuiltinSurface<Torus> {
  public:
+  using BuiltinSurface::gradient;  // (the enclosures' overloads, next to the doubles' below)
+  using BuiltinSurface::value;
   Torus(double big, double small) : big_(big), small_(small) {}
   double value(const Point3& p) const override {
     const double s = p.x * p.x + p.y * p.y + p.z * p.z + big_ * big_ - small_ * small_;
@@ -146,14 +159,22 @@ class Torus final : public BuiltinSurface<Torus> {
   template <class I>
   I value_of(const IBox3<I>& b) const {
     const I xy = square(b.x) + square(b.y);
-    const I s = xy + square(b.z) + square(I(big_)) - square(I(small_));
-    return square(s) - I(4.0) * square(I(big_)) * xy;
+    const I big2 = square(I(big_));
+    const I s = xy + square(b.z) + big2 - square(I(small_));
+    return square(s) - times4(big2) * xy;
   }
   template <class I>
   std::array<I, 3> gradient_of(const IBox3<I>& b) const {
-    const I s = square(b.x) + square(b.y) + square(b.z) + square(I(big_)) - square(I(small_));
-    const I k = I(4.0) * s - I(8.0) * square(I(big_));
-    return {k * b.x, k * b.y, I(4.0) * s * b.z};
+    const I big2 = square(I(big_));
+    const I s = square(b.x) + square(b.y) + square(b.z) + big2 - square(I(small_));
+    const I k = times4(s - (big2 + big2));  // 4 s - 8 R^2
+    return {k * b.x, k * b.y, times4(s) * b.z};
+  }
+  // 4 x, by two exact doublings.
+  template <class I>
+  static I times4(const I& x) {
+    const I d = x + x;
+    return d + d;
   }
 
  private:
@@ -240,49 +261,68 @@ void answer(const Line<I>& l, const Roots<I>& r, double u, const Point3& o, cons
   answer_from(box, outward(*best), r.found.size(), u, o, n, out);
 }
 
-// The fast path, with the rounding mode upward for its interval arithmetic (detail/upward.hpp):
-// g monotone over the whole range (at most one root), then interval Newton about Newton's point u:
-// N = u - g(u) / g'(U) strictly inside U, with U the whole range first (g'(range) is at hand, and
-// N is tight because g(u) is tiny), else a small interval around u. Then the bound from the point
-// p (= o + u n in doubles, given) to the farthest corner of the box o + N n, rounded up by the
-// hardware. Returns false (nothing proven) to leave it to the general search.
-bool fast_proof(const detail::UpwardSurface& s, const Triangle3& t, double reach, double u, const Point3& p,
-                double& bound) {
+// The fast path, with the rounding mode upward for its interval arithmetic (detail/upward.hpp).
+// With o* within e_o of o and n* within e_n of n (the exact line's, in boxes O and N), and
+// g(t) = F(o* + t n*):
+//   - g' over the whole range |t| <= reach lies in D = grad F(O + [-reach, reach] N) . N; when D
+//     excludes 0, g is monotone there: at most one root;
+//   - |g(u)| <= G, the largest magnitude in F(O + u N);
+//   - so the root t* is within delta = G / min |D| of u (the mean value theorem), and when
+//     |u| + delta < reach it exists (g changes sign across [u - delta, u + delta]) and is the only
+//     one in range. When D is much wider than its least magnitude, delta is taken again from the
+//     slope over [u - delta, u + delta] alone.
+// The center x* = o* + t* n* is then within
+//   |o* - o| + delta (|n| + e_n) + |u| e_n + 2u (|u| |n| + |p|_1)
+// of p = o + u n (the last term: p's rounding, |p|_1 >= |p|), every term rounded up. Returns false (nothing
+// proven) to leave it to the general search.
+[[gnu::flatten]] bool fast_proof(const detail::UpwardSurface& s, const Triangle3& t, const detail::DoubleLine& dl,
+                                 double u, const Point3& p, double& bound) {
   using detail::Up;
+  double reach = dl.reach;
   const detail::RoundUpward upward;
-  const Line<Up> l = enclose_line<Up>(t);
-  if (l.den.sign() != UncertainSign::positive) return false;
-  const auto slope = [&](const Up& v) {
-    const std::array<Up, 3> gr = s.up_gradient(along(l, v));
-    return gr[0] * l.n.x + gr[1] * l.n.y + gr[2] * l.n.z;
-  };
-  const Up range(-reach, reach);
-  const Up d_range = slope(range);
-  if (detail::zero_in(d_range)) return false;
-  const Up at(u);
-  const Up g = s.up_value(along(l, at));
-  // The width N would have with an exact slope: g(u)'s own, over the smallest |g'|.
-  const double least_slope = d_range.lo() > 0 ? d_range.lo() : -d_range.hi();
-  const double floor_width = (g.hi() - g.lo()) / least_slope;
-  Up n = at - g / d_range;
-  bool proven = detail::inside(n, range) && n.hi() - n.lo() <= 4 * floor_width + 0x1p-60 * reach;
-  double w = std::max(std::fabs(u) * 0x1p-40, reach * 0x1p-45);
-  for (int k = 0; k < 12 && !proven; ++k, w *= 64) {
-    const Up near(std::max(-reach, -((-u) + w)), std::min(reach, u + w));  // u -+ w within the range
-    const Up d = slope(near);
-    if (detail::zero_in(d)) return false;
-    n = at - g / d;
-    proven = detail::inside(n, near);
+  detail::after_switch(reach, u);
+  // The boxes O and N, n as a double and a radius per coordinate (nm, nr), and e_o, e_n.
+  Line<Up> l;
+  double nm[3] = {dl.n.x, dl.n.y, dl.n.z}, nr[3], e_o, e_n, ln;
+  if (dl.bounded) {
+    l = detail::bounded_line(dl);
+    nr[0] = nr[1] = nr[2] = e_n = dl.en.x;
+    e_o = dl.eo_norm;
+    ln = dl.n_len;
+  } else {
+    l = enclose_line<Up>(t);
+    if (l.den.sign() != UncertainSign::positive) return false;
+    const auto farthest = [](const Up& x, double c) { return std::max(x.hi() - c, c - x.lo()); };
+    for (int i = 0; i < 3; ++i) nr[i] = farthest((&l.n.x)[i], nm[i]);
+    const double ox = farthest(l.o.x, dl.o.x), oy = farthest(l.o.y, dl.o.y), oz = farthest(l.o.z, dl.o.z);
+    e_o = std::sqrt(ox * ox + oy * oy + oz * oz);
+    e_n = std::sqrt(nr[0] * nr[0] + nr[1] * nr[1] + nr[2] * nr[2]);
+    ln = std::sqrt(nm[0] * nm[0] + nm[1] * nm[1] + nm[2] * nm[2]);
   }
-  if (!proven) return false;
-  const IBox3<Up> b = along(l, n);
-  // Each coordinate's largest distance to the box, rounded up; their norm rounded up.
-  const auto reach_of = [](const Up& x, double c) {
-    const double above = x.hi() - c, below = c - x.lo();
-    return above > below ? above : below;
+  // grad . N for a gradient enclosure, N = nm + [-nr, nr] per coordinate.
+  const auto slope_of = [&](const std::array<Up, 3>& gr) {
+    return (scaled(gr[0], nm[0]) + times_symmetric(gr[0], nr[0])) + (scaled(gr[1], nm[1]) + times_symmetric(gr[1], nr[1])) +
+           (scaled(gr[2], nm[2]) + times_symmetric(gr[2], nr[2]));
   };
-  const double dx = reach_of(b.x, p.x), dy = reach_of(b.y, p.y), dz = reach_of(b.z, p.z);
-  bound = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const auto least_of = [](const Up& d) { return d.lo() > 0 ? d.lo() : -d.hi(); };  // (D excludes 0)
+  std::array<Up, 3> gr;
+  Up g;
+  s.up_gradient_and_value({l.o.x + times_symmetric(l.n.x, reach), l.o.y + times_symmetric(l.n.y, reach),
+                           l.o.z + times_symmetric(l.n.z, reach)},
+                          {l.o.x + scaled(l.n.x, u), l.o.y + scaled(l.n.y, u), l.o.z + scaled(l.n.z, u)}, gr, g);
+  const Up d = slope_of(gr);
+  if (detail::zero_in(d)) return false;
+  const double most_g = std::max(std::fabs(g.lo()), std::fabs(g.hi()));
+  const double least = least_of(d), most = std::max(std::fabs(d.lo()), std::fabs(d.hi()));
+  double delta = most_g / least;
+  if (!(std::fabs(u) + delta < reach)) return false;
+  if (most > 1.25 * least) {  // the slope near u only (the root is within delta of u)
+    const Up near(-((-u) + delta), u + delta);
+    const Up dn = slope_of(s.up_gradient(along(l, near)));
+    if (!detail::zero_in(dn)) delta = std::min(delta, most_g / least_of(dn));
+  }
+  const double lp = std::fabs(p.x) + std::fabs(p.y) + std::fabs(p.z), au = std::fabs(u);  // (lp >= |p|)
+  bound = e_o + delta * (ln + e_n) + au * e_n + 0x1p-52 * (au * ln + lp);
   return std::isfinite(bound);
 }
 
@@ -331,38 +371,36 @@ namespace {
 // The line in doubles (for Newton's method and the range |u| |n| <= range_factor R) and Newton's
 // point on it.
 struct Start {
-  Point3 o{};
-  Vector3 n{};
-  double reach = 0.0;  // the range of u
-  bool line_ok = false;
+  detail::DoubleLine line;
   double u = std::numeric_limits<double>::quiet_NaN();  // Newton's point (NaN: none)
   int iterations = 0;
 };
 
 Start start(const ImplicitSurface& s, const Triangle3& t, double range_factor) {
-  const detail::DoubleLine dl = detail::double_line(t, range_factor, "surface_circumcenter");
   Start st;
-  st.o = dl.o;
-  st.n = dl.n;
-  st.reach = dl.reach;
-  st.line_ok = dl.ok;
-  if (!st.line_ok) return st;
+  st.line = detail::double_line(t, range_factor, "surface_circumcenter");
+  if (!st.line.ok) return st;
+  const Point3 o = st.line.o;
+  const Vector3 n = st.line.n;
   // Newton in doubles from the triangle's plane, until the step is at the rounding of the point's
   // coordinates, or stops shrinking (then it is rounding noise).
-  const double scale = std::max({std::fabs(st.o.x), std::fabs(st.o.y), std::fabs(st.o.z)}) /
-                       std::hypot(st.n.x, st.n.y, st.n.z);
+  const double nn = dot(n, n);
+  const double length = nn > 0x1p-1000 && nn < 0x1p1000 ? std::sqrt(nn) : std::hypot(n.x, n.y, n.z);
+  const double scale = std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)}) / length;
   double u = 0.0, last = INFINITY;
+  int iterations = 0;
   for (int k = 0; k < 60; ++k) {
-    const Point3 p = st.o + u * st.n;
-    const double step = s.value(p) / dot(s.gradient(p), st.n);
+    const Point3 p = o + u * n;
+    const double step = s.value(p) / dot(s.gradient(p), n);
     if (!std::isfinite(step)) break;
     u -= step;
-    ++st.iterations;
+    ++iterations;
     const double size = std::fabs(step);
     if (size <= 0x1p-51 * (scale + std::fabs(u)) || (k >= 3 && size > 0.5 * last)) break;
     last = size;
   }
   st.u = u;
+  st.iterations = iterations;
   return st;
 }
 
@@ -372,15 +410,15 @@ bool big_roots(const ImplicitSurface& s, const Triangle3& t, double range_factor
                Line<BigInterval>& bl, Roots<BigInterval>& r) {
   bl = enclose_line<BigInterval>(t);
   if (bl.den.sign() != UncertainSign::positive) return false;
-  double reach = st.reach;
-  if (!st.line_ok) {  // the range from the enclosures: range_factor R / |n|
+  double reach = st.line.reach;
+  if (!st.line.ok) {  // the range from the enclosures: range_factor R / |n|
     const BigInterval r2 = square(bl.o.x - BigInterval(t.a.x)) + square(bl.o.y - BigInterval(t.a.y)) +
                            square(bl.o.z - BigInterval(t.a.z));
     const BigInterval n2 = square(bl.n.x) + square(bl.n.y) + square(bl.n.z);
     reach = next_up(range_factor * next_up(sqrt(r2 / n2).hi_up()));
     if (!(std::isfinite(reach) && reach > 0)) return false;
   }
-  r = find_roots(LineFunction<BigInterval>{s, bl}, BigInterval(-reach, reach), st.line_ok ? st.u : std::numeric_limits<double>::quiet_NaN(),
+  r = find_roots(LineFunction<BigInterval>{s, bl}, BigInterval(-reach, reach), st.line.ok ? st.u : std::numeric_limits<double>::quiet_NaN(),
                  std::ldexp(reach, 13 - BigInterval::precision()), 1000);
   return true;
 }
@@ -398,11 +436,11 @@ SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t,
   out.iterations = st.iterations;
 
   // The fast path (surfaces that evaluate with the rounding mode upward).
-  if (st.line_ok && std::isfinite(st.u) && std::fabs(st.u) < st.reach) {
-    if (const auto* up = dynamic_cast<const detail::UpwardSurface*>(&s)) {
-      const Point3 p = st.o + st.u * st.n;
+  if (st.line.ok && std::isfinite(st.u) && std::fabs(st.u) < st.line.reach) {
+    if (const auto* up = detail::Upward::of(s)) {
+      const Point3 p = st.line.o + st.u * st.line.n;
       double bound = 0;
-      if (is_finite(p) && fast_proof(*up, t, st.reach, st.u, p, bound)) {
+      if (is_finite(p) && fast_proof(*up, t, st.line, st.u, p, bound)) {
         out.point = p;
         out.t = st.u;
         out.bound = bound;
@@ -415,10 +453,10 @@ SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t,
   // The proof in double intervals.
   const Line<Interval> il = enclose_line<Interval>(t);
   if (il.den.sign() != UncertainSign::positive) detail::require_not_collinear(t, "surface_circumcenter");
-  if (st.line_ok && il.den.sign() == UncertainSign::positive) {
-    const Roots<Interval> r = find_roots(LineFunction<Interval>{s, il}, Interval(-st.reach, st.reach), st.u, st.reach * 0x1p-40, 4000);
+  if (st.line.ok && il.den.sign() == UncertainSign::positive) {
+    const Roots<Interval> r = find_roots(LineFunction<Interval>{s, il}, Interval(-st.line.reach, st.line.reach), st.u, st.line.reach * 0x1p-40, 4000);
     if (decided(r)) {
-      answer(il, r, st.u, st.o, st.n, out);
+      answer(il, r, st.u, st.line.o, st.line.n, out);
       return out;
     }
     // Undecided (the budget of pieces may run out where the enclosures are too wide: every piece
@@ -434,7 +472,7 @@ SurfaceCenter surface_circumcenter(const ImplicitSurface& s, const Triangle3& t,
     Roots<BigInterval> r;
     if (!big_roots(s, t, range_factor, st, bl, r)) continue;
     if (decided(r)) {
-      answer(bl, r, st.line_ok ? st.u : nan, st.o, st.n, out);
+      answer(bl, r, st.line.ok ? st.u : nan, st.line.o, st.line.n, out);
       return out;
     }
     if (r.capped) break;  // at this precision the pieces are many for another reason than width

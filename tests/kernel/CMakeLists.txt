@@ -57,7 +57,7 @@ add_executable(test_kernel_surfaces surfaces.cpp)
 target_include_directories(test_kernel_surfaces PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
 target_compile_options(test_kernel_surfaces PRIVATE -frounding-math)
 gq_add_kernel_tests(test_kernel_surfaces gq::kernel kernel surface_circumcenter_contains_the_true_center
-                    surface_circumcenter_statuses surface_incircle_test expressions)
+                    surface_circumcenter_statuses surface_incircle_test line_of_centers_bounds expressions)
 
 add_executable(test_kernel_surface_random surface_random.cpp)
 gq_add_kernel_tests(test_kernel_surface_random gq::kernel kernel random_surface_expressions_parse_back

@@ -24,7 +24,9 @@
 #include <string>
 #include <vector>
 
+#include "detail/center_line.hpp"  // (kernel/src: the line of centers in doubles with its proven bounds)
 #include "detail/upward.hpp"  // (kernel/src: the solvers' internal upward-rounding intervals)
+#include <gq/kernel/number_types.hpp>
 #include "test_rng.hpp"
 
 namespace gq::test {
@@ -566,6 +568,170 @@ const std::vector<ExpressionCase>& expression_cases() {
 Big big_of(double v) { return Big(v); }
 
 }  // namespace
+
+// --- The line of centers in doubles and its proven bounds (detail::double_line) ----------------------
+
+namespace {
+
+// The exact line of the exact vertices in rationals, and the worst ratio of double_line's errors
+// to its bounds.
+struct LineCheck {
+  std::size_t bounded = 0, lines = 0, outside = 0;
+  double worst = 0.0;  // the largest |x - x*| / bound over o's and n's coordinates
+
+  void operator()(const Triangle3& t, const char* what) {
+    detail::DoubleLine l;
+    try {
+      l = detail::double_line(t, 1.0, "test");
+    } catch (const Error&) {
+      return;
+    }
+    ++lines;
+    if (!l.ok) return;
+    const Rational ax = to_rational(t.a.x), ay = to_rational(t.a.y), az = to_rational(t.a.z);
+    const Rational bx = to_rational(t.b.x) - ax, by = to_rational(t.b.y) - ay, bz = to_rational(t.b.z) - az;
+    const Rational cx = to_rational(t.c.x) - ax, cy = to_rational(t.c.y) - ay, cz = to_rational(t.c.z) - az;
+    const Rational nx = by * cz - bz * cy, ny = bz * cx - bx * cz, nz = bx * cy - by * cx;
+    const Rational b2 = bx * bx + by * by + bz * bz, c2 = cx * cx + cy * cy + cz * cz;
+    const Rational den = 2 * (nx * nx + ny * ny + nz * nz);
+    // o = a + (|c'|^2 (n x b') + |b'|^2 (c' x n)) / (2 |n|^2): the textbook form, not the code's.
+    const Rational ox = ax + (c2 * (ny * bz - nz * by) + b2 * (cy * nz - cz * ny)) / den;
+    const Rational oy = ay + (c2 * (nz * bx - nx * bz) + b2 * (cz * nx - cx * nz)) / den;
+    const Rational oz = az + (c2 * (nx * by - ny * bx) + b2 * (cx * ny - cy * nx)) / den;
+    // The range |t| <= reach, reach = R / |n| (range factor 1) within 1e-12, bounded or not.
+    const Rational r2 = (ox - ax) * (ox - ax) + (oy - ay) * (oy - ay) + (oz - az) * (oz - az);
+    const double ratio = to_double_nearest(Rational(r2 / (den / 2)));  // R^2 / |n|^2
+    const double rel = l.reach * l.reach / ratio - 1;
+    if (!(std::fabs(rel) <= 1e-12)) {
+      if (++outside <= 5)
+        BOOST_ERROR(what << ": the range " << l.reach << " is not R / |n| = " << std::sqrt(ratio) << " (relative "
+                         << rel << ")");
+    }
+    if (!l.bounded) return;
+    ++bounded;
+    const auto check = [&](double got, const Rational& exact, double bound, const char* name) {
+      const Rational err = abs(to_rational(got) - exact);
+      if (!(err <= to_rational(bound))) {
+        if (++outside <= 5)
+          BOOST_ERROR(what << ": " << name << " is " << to_double_nearest(err) << " from the exact value, beyond its bound "
+                           << bound);
+        return;
+      }
+      if (bound > 0) worst = std::max(worst, to_double_nearest(Rational(err / to_rational(bound))));
+    };
+    check(l.o.x, ox, l.eo.x, "o.x");
+    check(l.o.y, oy, l.eo.y, "o.y");
+    check(l.o.z, oz, l.eo.z, "o.z");
+    check(l.n.x, nx, l.en.x, "n.x");
+    check(l.n.y, ny, l.en.y, "n.y");
+    check(l.n.z, nz, l.en.z, "n.z");
+    check(l.den, den, l.eden, "2 |n|^2");
+  }
+  void report(const char* what) const {
+    BOOST_TEST_MESSAGE(what << ": " << bounded << " of " << lines << " lines bounded; the largest error is " << worst
+                            << " of its bound");
+    BOOST_TEST(outside == 0u, what);
+  }
+};
+
+// x moved by k ulps.
+double ulps(double x, int k) {
+  for (; k > 0; --k) x = next_up(x);
+  for (; k < 0; ++k) x = next_down(x);
+  return x;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(line_of_centers_bounds)
+
+// Triangles on the unit sphere of every size class, and at random places, scales and shapes.
+BOOST_AUTO_TEST_CASE(random_triangles) {
+  Rng rng(61);
+  LineCheck on_sphere_check, anywhere;
+  const std::size_t n = 100000 / count_divisor;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double size = std::ldexp(1.0, -static_cast<int>(rng.integer(1, 30)));
+    const double u = rng.unit() * 6.283185307179586, v = 0.2 + rng.unit() * 2.7, turn = rng.unit() * 6.283185307179586;
+    on_sphere_check({on_sphere(v, u), on_sphere(v, u + size), on_sphere(v + size * std::cos(turn), u + size * std::sin(turn))},
+                    "on the sphere");
+    // Anywhere: a center at scale 2^e, a triangle at scale 2^f below it, each coordinate at its own scale.
+    const int e = static_cast<int>(rng.integer(-100, 90)), f = e - static_cast<int>(rng.integer(0, 60));
+    const auto coordinate = [&](double centre) { return centre + std::ldexp(rng.symmetric(), f - static_cast<int>(rng.integer(0, 4))); };
+    const Point3 m{std::ldexp(rng.symmetric(), e), std::ldexp(rng.symmetric(), e), rng.unit() < 0.1 ? 0.0 : std::ldexp(rng.symmetric(), e)};
+    anywhere({{coordinate(m.x), coordinate(m.y), coordinate(m.z)},
+              {coordinate(m.x), coordinate(m.y), coordinate(m.z)},
+              {coordinate(m.x), coordinate(m.y), coordinate(m.z)}},
+             "anywhere");
+  }
+  on_sphere_check.report("on the sphere");
+  anywhere.report("anywhere");
+  BOOST_TEST(on_sphere_check.bounded == on_sphere_check.lines);
+  BOOST_TEST(anywhere.bounded > anywhere.lines / 2);
+}
+
+// Nearly collinear triangles (c near the line ab), triangles far
+// from the origin and ones with coordinates at the ends of the bounded range: the bounds hold, and
+// are tight (the worst error is a sizeable part of its bound).
+BOOST_AUTO_TEST_CASE(near_degenerate_and_extreme_triangles) {
+  Rng rng(62);
+  LineCheck flat, far, ends;
+  const std::size_t n = 20000 / count_divisor;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point3 a{rng.symmetric(), rng.symmetric(), rng.symmetric()}, b{rng.symmetric(), rng.symmetric(), rng.symmetric()};
+    // c on the line ab, moved off it by 2^-k (k up to 40: sin of the smallest angle about 2^-40), and
+    // by a few ulps.
+    const double s = rng.symmetric() * 3, off = std::ldexp(1.0, -static_cast<int>(rng.integer(4, 40)));
+    const Point3 c{ulps(a.x + s * (b.x - a.x) + off * rng.symmetric(), rng.small(-3, 3)),
+                   ulps(a.y + s * (b.y - a.y) + off * rng.symmetric(), rng.small(-3, 3)),
+                   ulps(a.z + s * (b.z - a.z) + off * rng.symmetric(), rng.small(-3, 3))};
+    flat({a, b, c}, "nearly collinear");
+    const double big = std::ldexp(1.0, static_cast<int>(rng.integer(20, 99))), small = std::ldexp(1.0, static_cast<int>(rng.integer(-40, 0)));
+    far({{big + small * a.x, big + small * a.y, big * a.z}, {big + small * b.x, big + small * b.y, big * a.z + small * b.z},
+         {big + small * c.x, big + small * c.y, big * a.z + small * a.y}},
+        "far from the origin");
+    // Coordinates 2^-108 and 2^100 in one triangle, and zeros.
+    const double lo = 0x1p-108, hi = 0x1p100;
+    const double pick[4] = {0.0, lo * (1 + rng.unit()), hi * rng.unit(), rng.symmetric()};
+    ends({{pick[rng.small(0, 3)], pick[rng.small(0, 3)], pick[rng.small(0, 3)]},
+          {pick[rng.small(0, 3)], -pick[rng.small(0, 3)], pick[rng.small(0, 3)]},
+          {-pick[rng.small(0, 3)], pick[rng.small(0, 3)], -pick[rng.small(0, 3)]}},
+         "at the ends of the range");
+  }
+  flat.report("nearly collinear");
+  far.report("far from the origin");
+  ends.report("at the ends of the range");
+  BOOST_TEST(flat.bounded > 0u);
+  BOOST_TEST(far.bounded > 0u);
+  BOOST_TEST(ends.bounded > 0u);
+  // Tight: a bound 16 times smaller would have failed somewhere.
+  BOOST_TEST(std::max({flat.worst, far.worst}) > 1.0 / 16);
+}
+
+// Outside the bounded range, or exactly collinear: no bounds (the solvers enclose the line in
+// intervals instead).
+// Found by fuzz_surface: b and c one ulp apart. The doubles' R is half the true one there, and
+// the range was taken from it, so a root at 0.49 of the true range was reported as no root.
+BOOST_AUTO_TEST_CASE(the_range_of_a_nearly_collinear_triangle_is_from_the_exact_circumradius) {
+  LineCheck check;
+  check({{0x1.369ea6395a85dp+5, 0x1.335b1790b6348p+5, -0x1.8adcf5a77efa7p+2},
+         {0x1.18305967d9f45p+5, 0x1.34d8e71a181ccp+4, -0x1.1a7c0e17f9f19p+1},
+         {0x1.18305967d9f45p+5, 0x1.34d8e71a181ccp+4, -0x1.1a7c0e17f9f1ap+1}},
+        "b and c one ulp apart");
+  BOOST_TEST(check.lines == 1u);
+  BOOST_TEST(check.outside == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(no_bounds_where_they_do_not_hold) {
+  const auto bounded = [](const Triangle3& t) { return detail::double_line(t, 1.0, "test").bounded; };
+  BOOST_TEST(!bounded({{0x1p-120, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  BOOST_TEST(!bounded({{0x1p101, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  BOOST_TEST(!bounded({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}));
+  BOOST_TEST(!bounded({{0, 0, 0}, {1, 1, 1}, {2, 2, next_up(2.0)}}));  // |n| ~ 2^-51: the guard on 2|n|^2's bound
+  BOOST_TEST(bounded({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(expressions)
 

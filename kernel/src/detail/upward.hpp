@@ -14,49 +14,98 @@
 #pragma once
 
 #include <cfenv>
+#if defined(__x86_64__) && defined(__SSE2_MATH__)
+#include <xmmintrin.h>
+#endif
 #include <cmath>
 #include <limits>
 
 #include <array>
 
 #include <gq/kernel/interval.hpp>
+#include <gq/kernel/patch.hpp>
 #include <gq/kernel/surface.hpp>
 
 #include "interval_functions.hpp"
 
 namespace gq::detail {
 
+// The rounding mode of double arithmetic. On x86-64 that arithmetic is SSE's, whose mode is MXCSR's
+// rounding field: it is read and written directly (a few cycles, where fegetround and fesetround
+// also handle the x87 unit's mode, which no double operation here uses; the C library's functions
+// run between a RoundNearest's construction and destruction, in rounding to nearest on both).
+// Elsewhere, <cfenv>.
+#if defined(__x86_64__) && defined(__SSE2_MATH__)
+inline unsigned read_mode() noexcept { return _mm_getcsr(); }
+inline void write_mode(unsigned m) noexcept {
+  _mm_setcsr(m);
+  asm volatile("" ::: "memory");  // no load is moved across the switch
+}
+inline unsigned upward_mode(unsigned m) noexcept { return (m & ~0x6000u) | 0x4000u; }   // RC = 10b
+inline unsigned nearest_mode(unsigned m) noexcept { return m & ~0x6000u; }              // RC = 00b
+#else
+inline unsigned read_mode() noexcept { return static_cast<unsigned>(std::fegetround()); }
+inline void write_mode(unsigned m) noexcept {
+  std::fesetround(static_cast<int>(m));
+  asm volatile("" ::: "memory");
+}
+inline unsigned upward_mode(unsigned) noexcept { return FE_UPWARD; }
+inline unsigned nearest_mode(unsigned) noexcept { return FE_TONEAREST; }
+#endif
+
+// Values computed before a switch of the rounding mode and used after it: passing each through an
+// empty asm statement that "changes" it makes every operation on it come after the switch (the
+// compiler may otherwise move arithmetic on values in registers across it).
+template <class T>
+inline void after_switch_one(T& x) noexcept {
+  asm volatile("" : "+m"(x));
+}
+template <class... T>
+inline void after_switch(T&... x) noexcept {
+  (after_switch_one(x), ...);
+}
+
 // The rounding mode is upward while an object lives (the previous mode is restored).
 class RoundUpward {
  public:
-  RoundUpward() noexcept : saved_(std::fegetround()) { std::fesetround(FE_UPWARD); }
-  ~RoundUpward() { std::fesetround(saved_); }
+  RoundUpward() noexcept : saved_(read_mode()) { write_mode(upward_mode(saved_)); }
+  ~RoundUpward() { write_mode(saved_); }
   RoundUpward(const RoundUpward&) = delete;
   RoundUpward& operator=(const RoundUpward&) = delete;
 
  private:
-  int saved_;
+  unsigned saved_;
 };
 
 // Rounding to nearest while an object lives (inside a RoundUpward: for the C library's functions).
 class RoundNearest {
  public:
-  RoundNearest() noexcept { std::fesetround(FE_TONEAREST); }
-  ~RoundNearest() { std::fesetround(FE_UPWARD); }
+  RoundNearest() noexcept : saved_(read_mode()) { write_mode(nearest_mode(saved_)); }
+  ~RoundNearest() { write_mode(saved_); }
   RoundNearest(const RoundNearest&) = delete;
   RoundNearest& operator=(const RoundNearest&) = delete;
+
+ private:
+  unsigned saved_;
 };
 
+// Neither bound is ever -inf as stored (n = -lo and hi are each rounded up, so an overflow makes
+// them +inf or -DBL_MAX, never -inf; the constructors take care of their arguments). So a sum of
+// bounds is never inf - inf, and + and - need no NaN check; products with an infinite bound take
+// the checked path by the operands' signs.
 class Up {
  public:
   constexpr Up() noexcept = default;
   Up(double x) noexcept : n_(-x), h_(x) {  // NOLINT: implicit, a double is exact
-    if (x != x) *this = whole();
+    if (!(std::fabs(x) <= std::numeric_limits<double>::max())) *this = whole();
   }
   Up(double lo, double hi) noexcept : n_(-lo), h_(hi) {
-    if (!(lo <= hi)) *this = whole();
+    if (!(lo <= hi && lo < std::numeric_limits<double>::infinity() && hi > -std::numeric_limits<double>::infinity()))
+      *this = whole();
   }
-  explicit Up(const Interval& x) noexcept : n_(-x.lo()), h_(x.hi()) {}
+  explicit Up(const Interval& x) noexcept
+      : n_(x.lo() == std::numeric_limits<double>::infinity() ? -std::numeric_limits<double>::max() : -x.lo()),
+        h_(x.hi() == -std::numeric_limits<double>::infinity() ? -std::numeric_limits<double>::max() : x.hi()) {}
 
   static Up whole() noexcept { return bounds(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()); }
 
@@ -67,11 +116,11 @@ class Up {
   UncertainSign sign() const noexcept { return interval().sign(); }
 
   [[gnu::always_inline]] friend Up operator+(const Up& a, const Up& b) noexcept {
-    return checked(a.n_ + b.n_, a.h_ + b.h_);
+    return bounds(a.n_ + b.n_, a.h_ + b.h_);
   }
   friend Up operator-(const Up& a) noexcept { return bounds(a.h_, a.n_); }
   [[gnu::always_inline]] friend Up operator-(const Up& a, const Up& b) noexcept {
-    return checked(a.n_ + b.h_, a.h_ + b.n_);
+    return bounds(a.n_ + b.h_, a.h_ + b.n_);
   }
   // Products: with finite bounds, the largest of the four candidates for each bound, each one
   // multiplication rounded up (for -lo the candidates are (-x) y: negation is exact); no branch on
@@ -79,8 +128,9 @@ class Up {
   // take the sign cases below.
   [[gnu::always_inline]] friend Up operator*(const Up& a, const Up& b) noexcept {
     const double al = -a.n_, bl = -b.n_;
-    if (std::fabs(a.n_) + std::fabs(a.h_) + std::fabs(b.n_) + std::fabs(b.h_) <= std::numeric_limits<double>::max())
-        [[likely]] {
+    // (Both widths finite: no bound is infinite. An infinite bound, or a NaN from [+inf, +inf],
+    // fails the comparison.)
+    if ((a.n_ + a.h_) + (b.n_ + b.h_) <= std::numeric_limits<double>::max()) [[likely]] {
       const double h = hi_of(hi_of(al * bl, al * b.h_), hi_of(a.h_ * bl, a.h_ * b.h_));
       const double n = hi_of(hi_of(a.n_ * bl, a.n_ * b.h_), hi_of((-a.h_) * bl, (-a.h_) * b.h_));
       return bounds(n, h);
@@ -156,6 +206,21 @@ class Up {
     }
     return checked(n, h);
   }
+  // a x for a finite double x: two multiplications (the bounds swap when x < 0); no NaN, as x = 0
+  // is taken first.
+  [[gnu::always_inline]] friend Up scaled(const Up& a, double x) noexcept {
+    if (x == 0.0) return Up();
+    const double m = std::fabs(x), n = x >= 0.0 ? a.n_ : a.h_, h = x >= 0.0 ? a.h_ : a.n_;
+    return bounds(m * n, m * h);
+  }
+  // a [-r, r] for a finite r >= 0: [-|a| r, |a| r], |a| the largest magnitude in a.
+  [[gnu::always_inline]] friend Up times_symmetric(const Up& a, double r) noexcept {
+    if (r == 0.0) return Up();
+    const double m = hi_of(std::fabs(a.n_), std::fabs(a.h_)) * r;
+    return bounds(m, m);
+  }
+  // [x - e, x + e] for finite x and e >= 0 (no checks).
+  [[gnu::always_inline]] static Up around(double x, double e) noexcept { return bounds(e - x, x + e); }
   Up& operator+=(const Up& b) noexcept { return *this = *this + b; }
   Up& operator-=(const Up& b) noexcept { return *this = *this - b; }
   Up& operator*=(const Up& b) noexcept { return *this = *this * b; }
@@ -164,11 +229,11 @@ class Up {
   [[gnu::always_inline]] friend Up square(const Up& a) noexcept {
     if (a.n_ >= 0.0 && a.h_ >= 0.0) {  // holds 0
       const double m = hi_of(a.n_, a.h_);
-      return checked(-0.0, m * m);
+      return bounds(-0.0, m * m);
     }
     // 0 < lo: [lo^2, hi^2], with -lo^2 = (-n) n rounded up; hi < 0: [hi^2, lo^2], -hi^2 = (-h) h.
-    if (a.n_ < 0.0) return checked((-a.n_) * a.n_, a.h_ * a.h_);
-    return checked((-a.h_) * a.h_, a.n_ * a.n_);
+    if (a.n_ < 0.0) return bounds((-a.n_) * a.n_, a.h_ * a.h_);
+    return bounds((-a.h_) * a.h_, a.n_ * a.n_);
   }
   friend Up sqrt(const Up& a) noexcept {
     if (a.h_ < 0.0) return whole();
@@ -179,7 +244,7 @@ class Up {
   friend Up abs(const Up& a) noexcept {
     if (a.n_ <= 0.0) return a;    // lo >= 0
     if (a.h_ <= 0.0) return -a;   // hi <= 0
-    return checked(-0.0, hi_of(a.n_, a.h_));
+    return bounds(-0.0, hi_of(a.n_, a.h_));
   }
   friend Up hull(const Up& a, const Up& b) noexcept { return bounds(hi_of(a.n_, b.n_), hi_of(a.h_, b.h_)); }
   friend Up min(const Up& a, const Up& b) noexcept { return bounds(hi_of(a.n_, b.n_), lo_of(a.h_, b.h_)); }
@@ -238,9 +303,31 @@ class UpwardSurface {
  public:
   virtual Up up_value(const IBox3<Up>& b) const = 0;
   virtual std::array<Up, 3> up_gradient(const IBox3<Up>& b) const = 0;
+  // The gradient over one box and the value over another in one call (the fast path's pair).
+  virtual void up_gradient_and_value(const IBox3<Up>& gb, const IBox3<Up>& vb, std::array<Up, 3>& gradient,
+                                     Up& value) const {
+    gradient = up_gradient(gb);
+    value = up_value(vb);
+  }
 
  protected:
   ~UpwardSurface() = default;
+};
+
+// The same for patches (the built-in ones).
+class UpwardPatch {
+ public:
+  virtual PatchJet<Up> up_jet(const Up& u, const Up& v) const = 0;
+
+ protected:
+  ~UpwardPatch() = default;
+};
+
+// A surface's or a patch's upward-rounding evaluation, or null (the virtual upward(), private to
+// the public classes): one virtual call where a dynamic_cast across the hierarchy costs tens of ns.
+struct Upward {
+  static const UpwardSurface* of(const ImplicitSurface& s) noexcept { return s.upward(); }
+  static const UpwardPatch* of(const ParametricPatch& p) noexcept { return p.upward(); }
 };
 
 }  // namespace gq::detail

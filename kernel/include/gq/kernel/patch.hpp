@@ -30,6 +30,11 @@ struct PatchDomain {
   bool u_periodic = false, v_periodic = false;
 };
 
+namespace detail {
+class UpwardPatch;
+struct Upward;
+}  // namespace detail
+
 /// A smooth parametric patch with its partial derivatives, evaluable in doubles, over intervals
 /// (outward rounded: the proofs rest on them) and, optionally, over MPFR intervals.
 class ParametricPatch {
@@ -45,6 +50,12 @@ class ParametricPatch {
   virtual std::string describe() const = 0;
   /// P(u, v) in doubles.
   Point3 point(double u, double v) const;
+
+ private:
+  friend struct detail::Upward;
+  // The library's own patches also evaluate with the rounding mode upward (the certified solvers'
+  // fast path); others return null.
+  virtual const detail::UpwardPatch* upward() const noexcept { return nullptr; }
 };
 
 /// The cylinder of radius r around the z axis: P = (r cos u, r sin u, v), u in [0, 2 pi]

@@ -34,6 +34,11 @@ struct IBox3 {
 using IntervalBox3 = IBox3<Interval>;
 using BigIntervalBox3 = IBox3<BigInterval>;
 
+namespace detail {
+class UpwardSurface;
+struct Upward;
+}  // namespace detail
+
 /// An implicit surface F(p) = 0 (F smooth near the surface, its gradient non-zero on it),
 /// evaluable in doubles and over boxes in intervals. The interval versions must enclose every
 /// value of F and of its gradient over the box (outward rounding): the proofs rest on them.
@@ -53,6 +58,12 @@ class ImplicitSurface {
   /// defaults throw gq::Error; override them together with has_big_enclosures().
   virtual BigInterval value(const BigIntervalBox3& b) const;
   virtual std::array<BigInterval, 3> gradient(const BigIntervalBox3& b) const;
+
+ private:
+  friend struct detail::Upward;
+  // The library's own surfaces also evaluate with the rounding mode upward (the certified
+  // solvers' fast path); others return null.
+  virtual const detail::UpwardSurface* upward() const noexcept { return nullptr; }
 };
 
 /// The sphere |p - center| = r: F = |p - center|^2 - r^2. Throws gq::Error unless r > 0 and
