@@ -8,7 +8,9 @@ add_library(gq_mesher
   src/travel.cpp
   src/validate.cpp
   src/domain.cpp
-  src/refine.cpp)
+  src/surface_refine.cpp
+  src/refine.cpp
+  src/surface_initial.cpp)
 add_library(gq::mesher ALIAS gq_mesher)
 set_target_properties(gq_mesher PROPERTIES EXPORT_NAME mesher OUTPUT_NAME gq_mesher POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gq_mesher PUBLIC

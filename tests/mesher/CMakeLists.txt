@@ -38,6 +38,19 @@ foreach(suite IN LISTS GQ_MESHER_REFINE_SUITES)
   set_tests_properties(mesher.${suite} PROPERTIES LABELS "unit;mesher" TIMEOUT 600)
 endforeach()
 
+# Curved surfaces (Chew's Algorithm B): the initial triangulation of an implicit surface, and the
+# independent checkers of a surface mesh (support/surface_mesh_checks.hpp) on hand-built meshes, and
+# refine_surface checked by them.
+set(GQ_MESHER_SURFACE_SUITES surface_initial surface_mesh_checks surface_refine)
+add_executable(test_mesher_surface main.cpp surface_initial_test.cpp surface_mesh_checks_test.cpp surface_refine_test.cpp)
+target_link_libraries(test_mesher_surface PRIVATE gq::mesher gq_test_support Boost::unit_test_framework)
+target_compile_definitions(test_mesher_surface PRIVATE BOOST_TEST_DYN_LINK)
+gq_target_options(test_mesher_surface)
+foreach(suite IN LISTS GQ_MESHER_SURFACE_SUITES)
+  add_test(NAME mesher.${suite} COMMAND test_mesher_surface --run_test=${suite} --log_level=message)
+  set_tests_properties(mesher.${suite} PROPERTIES LABELS "unit;mesher" TIMEOUT 600)
+endforeach()
+
 foreach(suite IN LISTS GQ_MESHER_CDT_SUITES)
   add_test(NAME mesher.${suite} COMMAND test_mesher_cdt --run_test=${suite} --log_level=message)
   set_tests_properties(mesher.${suite} PROPERTIES LABELS "unit;mesher" TIMEOUT 600)

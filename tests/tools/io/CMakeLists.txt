@@ -10,9 +10,10 @@ set(GQ_IO_SUITES
   round_trips
   exchange_formats
   writer_contracts
-  atomic_writes)
+  atomic_writes
+  surface_writers)
 
-add_executable(test_io main.cpp readers.cpp hostile_input.cpp writers.cpp)
+add_executable(test_io main.cpp readers.cpp hostile_input.cpp writers.cpp surface_writers.cpp)
 target_link_libraries(test_io PRIVATE gq::io gq_test_support Boost::unit_test_framework)
 target_compile_definitions(test_io PRIVATE BOOST_TEST_DYN_LINK)
 gq_target_options(test_io)

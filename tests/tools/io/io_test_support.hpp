@@ -11,9 +11,12 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include <test_rng.hpp>
 
 // Printers for failure messages.
 namespace gq::io {
@@ -35,6 +38,36 @@ struct boost::test_tools::tt_detail::print_log_value<std::array<T, N>> {
 };
 
 namespace gq::io::test {
+
+// Doubles that are hard to print and read back: signed zeros, subnormals, extremes, decimals that
+// are not binary fractions, large integers, and random bit patterns.
+inline std::vector<double> awkward_doubles(std::size_t random_count) {
+  std::vector<double> v = {0.0,
+                           -0.0,
+                           std::numeric_limits<double>::denorm_min(),
+                           -std::numeric_limits<double>::denorm_min(),
+                           std::numeric_limits<double>::min(),
+                           std::numeric_limits<double>::max(),
+                           -std::numeric_limits<double>::max(),
+                           0.1,
+                           1.0 / 3.0,
+                           1e22,
+                           1e23,
+                           123456789012345680.0,
+                           9007199254740993.0,
+                           0x1.fffffffffffffp-1,
+                           -2.5e-310};
+  gq::test::Rng rng(20261213);
+  while (v.size() < 15 + random_count) {
+    const auto high = static_cast<std::uint64_t>(rng.integer(0, 0xffffffff));
+    const std::uint64_t u = high << 32 | static_cast<std::uint64_t>(rng.integer(0, 0xffffffff));
+    double x;
+    std::memcpy(&x, &u, sizeof x);
+    if (std::isfinite(x)) v.push_back(x);
+  }
+  return v;
+}
+
 
 /// Runs f, which must throw gq::InputError with this line and item and a message (what()) that
 /// contains `message_part`.

@@ -25,11 +25,11 @@ MeshData to_mesh_data(const PlanarInput& input) {
 
 namespace detail {
 
-namespace {
-
-[[noreturn]] void broken(const char* writer, const std::string& what) {
+void broken(const char* writer, const std::string& what) {
   throw Error(std::string(writer) + ": invalid mesh: " + what);
 }
+
+namespace {
 
 // size == items * per, without overflow.
 bool holds(std::size_t size, std::size_t items, std::size_t per) {

@@ -168,6 +168,9 @@ struct Needs {
 };
 void check_mesh(const MeshData& mesh, const Needs& needs, const char* writer);
 
+/// Throws gq::Error "<writer>: invalid mesh: <what>", the message of every broken writer precondition.
+[[noreturn]] void broken(const char* writer, const std::string& what);
+
 /// `text` with every line break (CR, LF) replaced by a space.
 std::string one_line(std::string_view text);
 

@@ -1,0 +1,74 @@
+// Chew's Algorithm B (1993, section 4) on a closed implicit surface: surface-Delaunay refinement of
+// a crude triangulation until every triangle is well-shaped and well-sized.
+//
+// The triangulation is kept surface-Delaunay: an edge bc between triangles abc and bcd is flipped
+// when d is proven inside the surface circumcircle of abc (gq::surface_incircle: the sphere through
+// a, b, c about their surface circumcenter; a tie is not inside, so flips terminate). A triangle
+// passes when its smallest angle, measured in its own plane, is at least the bound (decided
+// exactly), its circumradius (in space) is at most the size bound, and its distance to the surface
+// is at most the distance bound. The largest failing triangle is taken first: its certified surface
+// circumcenter c (gq::surface_circumcenter) is located by walking from the triangle toward c
+// (Travel; a closed surface has no source edges to stop the walk), inserted, and the edges around
+// it are flipped until the triangulation is surface-Delaunay again.
+//
+// Section 5: centers within f R of the true ones still give angles above arcsin((1 - f) / 2). The
+// report gives the largest f of the inserted centers (their proven bounds over the triangles'
+// circumradii) and the angle bound that follows.
+//
+// Boundaries (Algorithm B's step 6, Split) are not part of this function: it meshes closed
+// surfaces.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <gq/kernel/surface.hpp>
+#include <gq/mesher/surface_mesh.hpp>
+#include <gq/mesher/triangulation.hpp>
+
+namespace gq {
+
+/// The criteria and the budget of refine_surface().
+struct SurfaceQuality {
+  /// The smallest angle, in degrees, in (0, 34].
+  double min_angle = 30.0;
+  /// The largest circumradius in space (the CLI's --size); infinite: no bound.
+  double max_radius = std::numeric_limits<double>::infinity();
+  /// The largest distance from a triangle to the surface (the CLI's --distance), measured at the
+  /// triangle's centroid and edge midpoints as |F| / |grad F|; infinite: no bound.
+  double max_distance = std::numeric_limits<double>::infinity();
+  /// The most vertices refine_surface() may add.
+  std::size_t max_insertions = std::numeric_limits<std::size_t>::max();
+  /// Progress and cancellation (gq::Cancelled).
+  ProgressCallback progress;
+};
+
+/// What refine_surface() did.
+struct SurfaceRefineReport {
+  std::size_t inserted = 0;  ///< surface circumcenters inserted
+  std::size_t flips = 0;     ///< edge flips (the initial surface-Delaunay pass included)
+  std::size_t initial_flips = 0;
+  /// Failing triangles left: no certified center (no root or uncertain), a center that rounds onto
+  /// a vertex, or the budget.
+  std::size_t no_center = 0, not_inserted = 0, budget_left = 0;
+  /// The largest bound / circumradius of the inserted centers, and the angle bound of section 5 that
+  /// follows from it: arcsin((1 - f) / 2), in degrees (30 for f = 0).
+  double largest_f = 0.0;
+  double proven_angle = 30.0;
+  /// The smallest angle of the output (degrees, approximate) and whether every triangle passes.
+  double smallest_angle = 60.0;
+  bool all_pass = false;
+};
+
+/// Refines `initial`, a closed, consistently oriented triangle mesh of points on `s` (normals
+/// outward), into a surface-Delaunay mesh whose triangles all pass `quality`, or as far as the
+/// budget allows (the report says). Post: the result is a closed, consistently oriented manifold
+/// with the same Euler characteristic, every vertex of `initial` kept. Throws gq::Error for bad
+/// options or an initial mesh that is not a closed oriented manifold, gq::Cancelled from the
+/// progress callback.
+SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial, const SurfaceQuality& quality = {},
+                           SurfaceRefineReport* report = nullptr);
+
+}  // namespace gq
