@@ -286,8 +286,8 @@ void answer(const Line<I>& l, const Roots<I>& r, double u, const Point3& o, cons
   double nm[3] = {dl.n.x, dl.n.y, dl.n.z}, nr[3], e_o, e_n, ln;
   if (dl.bounded) {
     l = detail::bounded_line(dl);
-    nr[0] = nr[1] = nr[2] = e_n = dl.en.x;
-    e_o = dl.eo_norm;
+    nr[0] = nr[1] = nr[2] = e_n = dl.en;
+    e_o = dl.eo;
     ln = dl.n_len;
   } else {
     l = enclose_line<Up>(t);

@@ -106,7 +106,6 @@ class Mesh {
 
   std::size_t triangles() const { return tv_.size() / 3; }
   const Point3& point(std::uint32_t v) const { return pts_[v]; }
-  std::array<std::uint32_t, 3> corners_of(std::uint32_t t) const { return {tv_[3 * t], tv_[3 * t + 1], tv_[3 * t + 2]}; }
   Triangle3 triangle(std::uint32_t t) const { return {pts_[tv_[3 * t]], pts_[tv_[3 * t + 1]], pts_[tv_[3 * t + 2]]}; }
   std::uint32_t version(std::uint32_t t) const { return version_[t]; }
   std::size_t flips = 0;
@@ -386,6 +385,7 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
     for (const std::uint32_t t : changed) grade(t);
   }
   r.flips = mesh.flips;
+  r.refused_flips = mesh.refused_flips;
   r.proven_angle = std::asin(std::max(0.0, (1 - r.largest_f) / 2)) * 180 / std::numbers::pi;
   SurfaceMesh out = mesh.output();
   r.smallest_angle = 60.0;

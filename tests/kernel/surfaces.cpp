@@ -619,12 +619,12 @@ struct LineCheck {
       }
       if (bound > 0) worst = std::max(worst, to_double_nearest(Rational(err / to_rational(bound))));
     };
-    check(l.o.x, ox, l.eo.x, "o.x");
-    check(l.o.y, oy, l.eo.y, "o.y");
-    check(l.o.z, oz, l.eo.z, "o.z");
-    check(l.n.x, nx, l.en.x, "n.x");
-    check(l.n.y, ny, l.en.y, "n.y");
-    check(l.n.z, nz, l.en.z, "n.z");
+    check(l.o.x, ox, l.eo, "o.x");
+    check(l.o.y, oy, l.eo, "o.y");
+    check(l.o.z, oz, l.eo, "o.z");
+    check(l.n.x, nx, l.en, "n.x");
+    check(l.n.y, ny, l.en, "n.y");
+    check(l.n.z, nz, l.en, "n.z");
     check(l.den, den, l.eden, "2 |n|^2");
   }
   void report(const char* what) const {

@@ -65,17 +65,13 @@ struct DoubleLine {
   Vector3 n;
   double reach;
   bool ok;  // o, n and the range are finite
-  // |o - o*| <= eo and |n - n*| <= en per coordinate, o* and n* the exact line of the exact
+  // |o - o*| <= eo and |n - n*| <= en (norms, so every coordinate too), o* and n* the exact line of the exact
   // vertices, when `bounded` (see double_line: not for extreme coordinates or a nearly
   // collinear triangle); den = 2 |n|^2 within eden of the exact one. (No member initializers:
   // double_line sets what it computes, and zeroing the rest cost a tenth of a solve.)
   bool bounded;
-  struct Bounds {
-    double x, y, z;
-  };
-  Bounds eo, en;
-  double eo_norm;  // |o - o*| <= eo_norm (en's coordinates are all |n - n*|'s bound)
-  double n_len;    // at least |n|
+  double eo, en;
+  double n_len;  // at least |n|
   double den, eden;
 };
 
@@ -103,9 +99,8 @@ inline bool add_bounds(DoubleLine& l, double b2, double c2, double n2, double de
   constexpr double grow = 1 + 0x1p-17;
   const double e_du = (ldu * e_den + e_wn) * inv + 2 * u * ldu;
   const double lo = std::fabs(l.o.x) + std::fabs(l.o.y) + std::fabs(l.o.z);  // (at least |o|)
-  l.eo_norm = (e_du + u * lo) * grow + 0x1p-1020;
-  l.eo = {l.eo_norm, l.eo_norm, l.eo_norm};
-  l.en = {e_n * grow, e_n * grow, e_n * grow};
+  l.eo = (e_du + u * lo) * grow + 0x1p-1020;
+  l.en = e_n * grow;
   l.n_len = ln * grow;
   l.den = den;
   l.eden = e_den * grow;
@@ -205,8 +200,8 @@ inline DoubleLine double_line(const Triangle3& t, double range_factor, const cha
 // The line enclosed from double_line's bounds (bounded), as Up intervals: under a RoundUpward.
 inline Line<Up> bounded_line(const DoubleLine& d) {
   Line<Up> l;  // (every number finite: bounded)
-  l.o = {Up::around(d.o.x, d.eo.x), Up::around(d.o.y, d.eo.y), Up::around(d.o.z, d.eo.z)};
-  l.n = {Up::around(d.n.x, d.en.x), Up::around(d.n.y, d.en.y), Up::around(d.n.z, d.en.z)};
+  l.o = {Up::around(d.o.x, d.eo), Up::around(d.o.y, d.eo), Up::around(d.o.z, d.eo)};
+  l.n = {Up::around(d.n.x, d.en), Up::around(d.n.y, d.en), Up::around(d.n.z, d.en)};
   l.den = Up::around(d.den, d.eden);
   return l;
 }

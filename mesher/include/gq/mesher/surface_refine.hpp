@@ -50,6 +50,9 @@ struct SurfaceRefineReport {
   std::size_t inserted = 0;  ///< surface circumcenters inserted
   std::size_t flips = 0;     ///< edge flips (the initial surface-Delaunay pass included)
   std::size_t initial_flips = 0;
+  /// Flips the in-circle test asked for but refused, as they would have turned a triangle against
+  /// the surface's gradient.
+  std::size_t refused_flips = 0;
   /// Failing triangles left: no certified center (no root or uncertain), a center that rounds onto
   /// a vertex, or the budget.
   std::size_t no_center = 0, not_inserted = 0, budget_left = 0;
