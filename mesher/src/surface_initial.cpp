@@ -246,8 +246,14 @@ RawMesh march(const ImplicitSurface& s, const Grid& g) {
     for (std::uint32_t j = 0; j <= ny; ++j) {
       for (std::uint32_t i = 0; i <= nx; ++i) {
         const Point3 p = g.point(i, j, k);
-        const double f = s.value(p);
+        double f = s.value(p);
         if (!std::isfinite(f)) fail("F is not finite at the grid corner " + text(p) + " (" + s.describe() + ")");
+        // Step 2's snap: a corner nearer the surface than a fraction of a cell (by F's linear
+        // model) counts as on it, so that the crossings next to it merge into one vertex there.
+        if (f != 0) {
+          const Vector3 gr = s.gradient(p);
+          if (std::fabs(f) < initial_surface_snap * g.cell * std::sqrt(dot(gr, gr))) f = 0;
+        }
         out[j * row + i] = f;
         const bool negative = f < 0;
         (negative ? any_negative : any_positive) = true;

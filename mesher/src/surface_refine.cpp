@@ -24,6 +24,7 @@
 #include <queue>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -72,6 +73,85 @@ double smallest_angle_degrees(const Point3& a, const Point3& b, const Point3& c)
   return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
 }
 
+// The surface circumcenter of t; a degenerate t (collinear, decided exactly) has none.
+SurfaceCenter center_of(const ImplicitSurface& s, const Triangle3& t) {
+  try {
+    return surface_circumcenter(s, t);
+  } catch (const Error&) {
+    return {};
+  }
+}
+
+// A certified surface point near the midpoint m of t's longest edge u v (facing t's corner k),
+// equidistant from u and v up to the rounding of one point: the surface circumcenter of u, v and
+// w = m + |uv| / 2 e, with e the unit vector normal to uv and to the surface's normal at m. The
+// three are on the circle of radius |uv| / 2 about m (the angle at w is right), so their line of
+// centers is the line through m along the surface normal, projected normal to uv.
+SurfaceCenter edge_point(const ImplicitSurface& s, const Triangle3& t, std::uint32_t& k) {
+  const Point3* p[3] = {&t.a, &t.b, &t.c};
+  double longest = -1;
+  k = 0;
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    const Vector3 d = sub(*p[(i + 2) % 3], *p[(i + 1) % 3]);
+    if (dot(d, d) > longest) longest = dot(d, d), k = i;
+  }
+  const Point3 &u = *p[(k + 1) % 3], &v = *p[(k + 2) % 3];
+  const Vector3 d = sub(v, u);
+  const Point3 m{(u.x + v.x) / 2, (u.y + v.y) / 2, (u.z + v.z) / 2};
+  const Vector3 g = s.gradient(m);
+  const Vector3 e = cross(g, d);
+  const double len = std::sqrt(dot(e, e));
+  if (!(len > 0 && std::isfinite(len))) return {};
+  const double scale = 0.5 * std::sqrt(longest) / len;
+  const Point3 w{m.x + scale * e.x, m.y + scale * e.y, m.z + scale * e.z};
+  return center_of(s, {u, v, w});
+}
+
+// An edge by its two vertices, either way round.
+std::uint64_t edge_key(std::uint32_t u, std::uint32_t v) {
+  return u < v ? (std::uint64_t{u} << 32) | v : (std::uint64_t{v} << 32) | u;
+}
+
+// The edges one legalization pass removed: a few in a vector (after an insertion), many in a hash
+// set (the initial pass).
+class EdgeSet {
+ public:
+  bool contains(std::uint64_t e) const {
+    return many_.empty() ? std::find(few_.begin(), few_.end(), e) != few_.end() : many_.count(e) != 0;
+  }
+  void add(std::uint64_t e) {
+    if (many_.empty() && few_.size() < 32) {
+      few_.push_back(e);
+      return;
+    }
+    if (many_.empty()) many_.insert(few_.begin(), few_.end());
+    many_.insert(e);
+  }
+
+ private:
+  std::vector<std::uint64_t> few_;
+  std::unordered_set<std::uint64_t> many_;
+};
+
+// Step 1's condition: the surface's normal varies by less than pi / 2 over the triangle's
+// circumcircle, judged at its vertices and its surface circumcenter c (in doubles: it chooses
+// between inserting the center and splitting an edge, and either way is safe).
+bool normals_agree(const ImplicitSurface& s, const Triangle3& t, const SurfaceCenter& c) {
+  const Vector3 g[4] = {s.gradient(t.a), s.gradient(t.b), s.gradient(t.c), s.gradient(c.point)};
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (!(dot(g[i], g[j]) > 0)) return false;
+  return true;
+}
+
+// A triangle in a queue, largest first (ties: the lower index), with the version it had when
+// queued (stale entries are skipped). size: the squared longest edge (step 1) or circumradius.
+struct Item {
+  double size;
+  std::uint32_t t, version;
+  bool operator<(const Item& o) const { return size < o.size || (size == o.size && t > o.t); }
+};
+
 class Mesh {
  public:
   Mesh(const ImplicitSurface& s, const SurfaceMesh& m) : s_(s), pts_(m.vertices) {
@@ -114,22 +194,29 @@ class Mesh {
   // Flips every edge that is not surface-Delaunay, starting from the corners in `todo`; every
   // triangle changed is appended to `changed`.
   void legalize(std::vector<std::uint32_t>& todo, std::vector<std::uint32_t>& changed) {
+    EdgeSet removed;
     while (!todo.empty()) {
       const std::uint32_t k = todo.back();
       todo.pop_back();
       const std::uint32_t ko = opp_[k];
       const std::uint32_t a = tv_[k], b = tv_[next(k)], c = tv_[prev(k)], d = tv_[ko];
       if (a == d) continue;
-      const SurfaceInCircle in = surface_incircle(s_, pts_[a], pts_[b], pts_[c], pts_[d]);
+      const SurfaceInCircle in = incircle(a, b, c, d);
       // Without a certified center (a sliver, whose circle is larger than the surface's features),
       // the intrinsic criterion: the angles facing the edge sum to more than pi.
       if (in.how == InCircleHow::no_center ? !(opposite_angles(a, b, c, d) > std::numbers::pi * (1 + 0x1p-40))
                                            : !in.inside())
         continue;
-      if (!flip_keeps_orientation(a, b, c, d)) {
+      // Refused: a flip whose new edge a d exists already (elsewhere round a: possible on a
+      // surface, not in the plane), which would make the mesh non-manifold; one that would turn a
+      // triangle against the gradient; one that brings back an edge this pass removed (on a crude
+      // mesh the surface in-circle test is not symmetric, each triangle having its own center, and
+      // flips could cycle round a vertex; in the plane an edge once flipped away never returns).
+      if (adjacent(k, d) || !flip_keeps_orientation(a, b, c, d) || removed.contains(edge_key(a, d))) {
         ++refused_flips;
         continue;
       }
+      removed.add(edge_key(b, c));
       flip(k);
       changed.push_back(k / 3);
       changed.push_back(ko / 3);
@@ -151,7 +238,9 @@ class Mesh {
 
   // The triangle whose region, seen along the surface normal at p, holds p, walking from triangle
   // t; with `edge` the corner facing the edge p lies on (none inside). False when the walk does not
-  // arrive (a budget of steps) or p is a vertex.
+  // arrive within max_walk steps (p lies within t's circumcircle, a few triangles away; far from
+  // p the side tests, made against p's normal, can send a walk round in circles) or p is a vertex.
+  static constexpr std::size_t max_walk = 1024;
   bool locate(std::uint32_t t, const Point3& p, std::uint32_t& found, std::uint32_t& edge) const {
     const Vector3 g = s_.gradient(p);
     const double len = std::sqrt(dot(g, g));
@@ -161,7 +250,7 @@ class Mesh {
     const double pp[3] = {p.x, p.y, p.z};
     // (The predicate is exact and q the same throughout, so an edge's two sides agree: the walk
     // never goes back through the edge it came by.)
-    for (std::size_t step = 0; step < 4 * tv_.size() + 16; ++step) {
+    for (std::size_t step = 0; step < max_walk; ++step) {
       std::uint32_t out = none, zero = none;
       int zeros = 0;
       for (std::uint32_t i = 0; i < 3; ++i) {
@@ -177,18 +266,58 @@ class Mesh {
       }
       if (out == none) {
         if (zeros >= 2) return false;  // p is a vertex (seen along the normal)
+        // The normal line can pierce the surface more than once (a torus's tube): the triangle
+        // found must face the way p's normal does and lie near p, within its own size.
+        const Point3 &a = pts_[tv_[3 * t]], &b = pts_[tv_[3 * t + 1]], &c = pts_[tv_[3 * t + 2]];
+        const Vector3 n = cross(sub(b, a), sub(c, a));
+        const double size2 = std::max({dot(sub(b, a), sub(b, a)), dot(sub(c, b), sub(c, b)), dot(sub(a, c), sub(a, c))});
+        const double h = dot(sub(p, a), n);
+        if (!(dot(n, g) > 0) || h * h > size2 * dot(n, n)) return false;
         found = t;
         edge = zeros == 1 ? zero : none;
-        return true;
+        return steepest_face(p, g, found, edge) > min_facing;
       }
       t = opp_[out] / 3;
     }
     return false;
   }
 
+  // The new triangles must face along the surface's normal by at least this cosine (84 degrees),
+  // or p is not inserted (the edge is not flipped).
+  static constexpr double min_facing = 0.1;
+
+  // How the new triangles of inserting p in t, or on one of its edges, face along p's normal: the
+  // smallest cosine between their normals and g. p lies in t seen along g, but above or below it:
+  // near an edge, the triangle it makes with that edge stands steep, and p then goes on the edge
+  // (four triangles, the neighbour's apex included). Chooses, among the face and the three edges,
+  // the shape whose steepest triangle is least steep, and returns that cosine (edge: the corner
+  // facing the chosen edge, none for the face).
+  double steepest_face(const Point3& p, const Vector3& g, std::uint32_t t, std::uint32_t& edge) const {
+    const double glen = std::sqrt(dot(g, g));
+    const auto facing = [&](std::uint32_t u, std::uint32_t v) {  // of the triangle (u, v, p)
+      const Vector3 n = cross(sub(pts_[v], pts_[u]), sub(p, pts_[u]));
+      const double len = std::sqrt(dot(n, n));
+      return len > 0 ? dot(n, g) / (len * glen) : -1.0;
+    };
+    const std::uint32_t a = tv_[3 * t], b = tv_[3 * t + 1], c = tv_[3 * t + 2];
+    double best = edge == none ? std::min({facing(a, b), facing(b, c), facing(c, a)}) : -2.0;
+    std::uint32_t chosen = none;
+    for (std::uint32_t i = 0; i < 3; ++i) {
+      // On the edge (u, v) facing corner k (apex w; the neighbour's apex x): the triangles
+      // (w, u, p), (v, w, p), (x, v, p) and (u, x, p), as insert() makes them.
+      const std::uint32_t k = 3 * t + i, w = tv_[k], u = tv_[next(k)], v = tv_[prev(k)], x = tv_[opp_[k]];
+      const double f = std::min({facing(w, u), facing(v, w), facing(x, v), facing(u, x)});
+      if (f > best) best = f, chosen = k;
+    }
+    edge = chosen;
+    return best;
+  }
+
   // Inserts p in triangle t (edge == none) or on the edge facing corner `edge` of t; the new
-  // triangles are appended to `changed`, and the edges to check are legalized.
-  void insert(const Point3& p, std::uint32_t t, std::uint32_t edge, std::vector<std::uint32_t>& changed) {
+  // triangles are appended to `changed`, and the edges to check are legalized (unless not asked:
+  // step 1's subdivision).
+  void insert(const Point3& p, std::uint32_t t, std::uint32_t edge, std::vector<std::uint32_t>& changed,
+              bool then_legalize = true) {
     const auto ip = static_cast<std::uint32_t>(pts_.size());
     pts_.push_back(p);
     std::vector<std::uint32_t> todo;
@@ -236,7 +365,7 @@ class Mesh {
       changed.insert(changed.end(), {t0, t1, t2, t3});
       todo = {3 * t0 + 2, 3 * t2 + 1, 3 * t1 + 2, 3 * t3 + 1};
     }
-    legalize(todo, changed);
+    if (then_legalize) legalize(todo, changed);
   }
 
   SurfaceMesh output() const {
@@ -258,6 +387,26 @@ class Mesh {
     opp_[k] = ko;
     opp_[ko] = k;
   }
+  // The surface in-circle test; a degenerate a b c (collinear) has no center.
+  SurfaceInCircle incircle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
+    try {
+      return surface_incircle(s_, pts_[a], pts_[b], pts_[c], pts_[d]);
+    } catch (const Error&) {
+      return {};
+    }
+  }
+  // Whether the vertex at corner k has d as a neighbour: a turn round it, triangle by triangle
+  // (the corner of the same vertex in the triangle across the edge from it to tv[next(k)] is
+  // prev(opp[prev(k)])).
+  bool adjacent(std::uint32_t k, std::uint32_t d) const {
+    std::uint32_t j = k;
+    for (std::size_t turn = 0; turn < tv_.size(); ++turn) {
+      if (tv_[next(j)] == d || tv_[prev(j)] == d) return true;
+      j = prev(opp_[prev(j)]);
+      if (j == k) return false;
+    }
+    return false;
+  }
   // The angle at a in a b c plus the angle at d in d c b.
   double opposite_angles(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
     const auto angle = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
@@ -267,16 +416,20 @@ class Mesh {
     };
     return angle(a, b, c) + angle(d, c, b);
   }
-  // (a, b, d) and (d, c, a) both facing outward (their normals along the gradient at their
-  // centroids): a flip never folds the mesh.
+  // (a, b, d) and (d, c, a) both facing outward, along the gradient at their centroids by at
+  // least min_facing, and not folded onto each other (their normals within pi / 2): a flip never
+  // folds the mesh.
   bool flip_keeps_orientation(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
-    const auto outward = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-      const Point3 &p = pts_[x], &q = pts_[y], &r = pts_[z];
-      const Vector3 n = cross(sub(q, p), sub(r, p));
-      const Point3 m{(p.x + q.x + r.x) / 3, (p.y + q.y + r.y) / 3, (p.z + q.z + r.z) / 3};
-      return dot(n, s_.gradient(m)) > 0;
+    const auto normal = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+      return cross(sub(pts_[y], pts_[x]), sub(pts_[z], pts_[x]));
     };
-    return outward(a, b, d) && outward(d, c, a);
+    const auto outward = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z, const Vector3& n) {
+      const Point3 &p = pts_[x], &q = pts_[y], &r = pts_[z];
+      const Vector3 g = s_.gradient(Point3{(p.x + q.x + r.x) / 3, (p.y + q.y + r.y) / 3, (p.z + q.z + r.z) / 3});
+      return dot(n, g) > min_facing * std::sqrt(dot(n, n) * dot(g, g));
+    };
+    const Vector3 n1 = normal(a, b, d), n2 = normal(d, c, a);
+    return dot(n1, n2) > 0 && outward(a, b, d, n1) && outward(d, c, a, n2);
   }
   // The flip of the edge opposite corner k (see the picture at the top).
   void flip(std::uint32_t k) {
@@ -314,6 +467,69 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
   SurfaceRefineReport& r = report != nullptr ? *report : local;
   r = {};
   Mesh mesh(s, initial);
+
+  // Step 1: split the longest edge of every triangle over whose circumcircle the surface's normal
+  // turns by pi / 2 or more (or that has no certified center), largest first, until none is left
+  // (or the budget is spent, or no certified edge point is found); no flips meanwhile, as the
+  // surface in-circle test means nothing on such triangles. Then flips make it surface-Delaunay.
+  {
+    std::priority_queue<Item> queue;
+    const auto check = [&](std::uint32_t t) {
+      const Triangle3 tri = mesh.triangle(t);
+      const SurfaceCenter c = center_of(s, tri);
+      if ((c.status == CenterStatus::certified || c.status == CenterStatus::several_roots) && normals_agree(s, tri, c))
+        return;
+      const double longest = std::max({dot(sub(tri.b, tri.a), sub(tri.b, tri.a)), dot(sub(tri.c, tri.b), sub(tri.c, tri.b)),
+                                       dot(sub(tri.a, tri.c), sub(tri.a, tri.c))});
+      queue.push({longest, t, mesh.version(t)});
+    };
+    double longest_initial = 0;
+    for (std::uint32_t t = 0; t < mesh.triangles(); ++t) {
+      check(t);
+      const Triangle3 tri = mesh.triangle(t);
+      longest_initial = std::max({longest_initial, dot(sub(tri.b, tri.a), sub(tri.b, tri.a)),
+                                  dot(sub(tri.c, tri.b), sub(tri.c, tri.b)), dot(sub(tri.a, tri.c), sub(tri.a, tri.c))});
+    }
+    // Twelve halvings of the longest initial edge, or 256 splits per initial triangle: a smooth
+    // surface meshed with the right topology needs a few; where more do not help, the start is
+    // wrong (edges that cut across the surface's features) or the surface is not smooth.
+    const double shortest_split = longest_initial * 0x1p-24;  // (squared lengths)
+    const std::size_t most_splits = 256 * mesh.triangles() + 1024;
+    std::vector<std::uint32_t> changed;
+    std::size_t left = 0;
+    while (!queue.empty()) {
+      const Item item = queue.top();
+      queue.pop();
+      if (item.version != mesh.version(item.t)) continue;
+      if (item.size < shortest_split || r.step1_splits >= most_splits) {
+        ++left;
+        continue;
+      }
+      if (r.inserted >= quality.max_insertions) {
+        ++r.budget_left;
+        continue;
+      }
+      if (quality.progress && r.inserted % 1024 == 1023 && !quality.progress(0.0))
+        throw Cancelled("refine_surface: cancelled");
+      std::uint32_t corner = 0;
+      const SurfaceCenter e = edge_point(s, mesh.triangle(item.t), corner);
+      if (e.status != CenterStatus::certified && e.status != CenterStatus::several_roots) {
+        ++r.not_inserted;
+        continue;
+      }
+      changed.clear();
+      mesh.insert(e.point, item.t, 3 * item.t + corner, changed, false);
+      ++r.inserted;
+      ++r.step1_splits;
+      for (const std::uint32_t t : changed) check(t);
+    }
+    if (left > 0)
+      throw Error("refine_surface: the initial mesh is too crude for this surface: after " +
+                  std::to_string(r.step1_splits) + " edge splits (step 1), " + std::to_string(left) +
+                  " triangles still have the surface's normal turning by 90 degrees or more over their "
+                  "circumcircles, or no certified center (edges that cut across the surface's features, or a "
+                  "surface that is not smooth there); start from a finer mesh");
+  }
   mesh.make_delaunay();
   r.initial_flips = mesh.flips;
 
@@ -337,11 +553,6 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
            angle_below(t.c, t.a, t.b, k) || far_from_surface(t);
   };
 
-  struct Item {
-    double r2;
-    std::uint32_t t, version;
-    bool operator<(const Item& o) const { return r2 < o.r2 || (r2 == o.r2 && t > o.t); }
-  };
   std::priority_queue<Item> queue;
   const auto grade = [&](std::uint32_t t) {
     const Triangle3 tri = mesh.triangle(t);
@@ -352,6 +563,19 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
 
   std::vector<std::uint32_t> changed;
   std::size_t skipped = 0;
+  // Locates p from triangle t and inserts it (false: not located, a vertex, or the budget spent);
+  // the triangles changed are graded again.
+  const auto try_insert = [&](std::uint32_t t, const Point3& p) {
+    std::uint32_t at = 0, edge = none;
+    if (r.inserted >= quality.max_insertions || !mesh.locate(t, p, at, edge)) return false;
+    changed.clear();
+    mesh.insert(p, at, edge, changed);
+    ++r.inserted;
+    std::sort(changed.begin(), changed.end());
+    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    for (const std::uint32_t u : changed) grade(u);
+    return true;
+  };
   while (!queue.empty()) {
     const Item item = queue.top();
     queue.pop();
@@ -364,37 +588,49 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
         !quality.progress(static_cast<double>(r.inserted) / static_cast<double>(r.inserted + queue.size() + 1)))
       throw Cancelled("refine_surface: cancelled");
     const Triangle3 tri = mesh.triangle(item.t);
-    const SurfaceCenter c = surface_circumcenter(s, tri);
+    // Insert the certified center; if there is none, it cannot be placed, or the triangle is still
+    // standing after its insertion (a crude start: its circumcircle reaches past where the flips
+    // around the center go), split the triangle's longest edge at a certified surface point instead
+    // (the paper's step 1 subdivision). Whatever was inserted, a triangle still standing goes back
+    // on the queue: its next try finds its center and the edge point taken (vertices), so each
+    // triangle costs at most a few tries.
+    bool placed = false;
+    const SurfaceCenter c = center_of(s, tri);
     if (c.status != CenterStatus::certified && c.status != CenterStatus::several_roots) {
       ++r.no_center;
-      ++skipped;
-      continue;
+    } else if (!normals_agree(s, tri, c)) {
+      ++r.too_curved;
+    } else if (try_insert(item.t, c.point)) {
+      placed = true;
+      r.largest_f = std::max(r.largest_f, c.bound / std::sqrt(item.size));
     }
-    std::uint32_t at = 0, edge = none;
-    if (!mesh.locate(item.t, c.point, at, edge)) {
+    if (mesh.version(item.t) == item.version) {
+      std::uint32_t corner = 0;
+      const SurfaceCenter e = edge_point(s, tri, corner);
+      if (e.status == CenterStatus::certified || e.status == CenterStatus::several_roots) {
+        if (try_insert(item.t, e.point)) {
+          placed = true;
+          ++r.edge_splits;
+        }
+      }
+      if (mesh.version(item.t) == item.version && placed) queue.push(item);
+    }
+    if (!placed) {
       ++r.not_inserted;
       ++skipped;
-      continue;
     }
-    r.largest_f = std::max(r.largest_f, c.bound / std::sqrt(item.r2));
-    changed.clear();
-    mesh.insert(c.point, at, edge, changed);
-    ++r.inserted;
-    std::sort(changed.begin(), changed.end());
-    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-    for (const std::uint32_t t : changed) grade(t);
   }
   r.flips = mesh.flips;
   r.refused_flips = mesh.refused_flips;
   r.proven_angle = std::asin(std::max(0.0, (1 - r.largest_f) / 2)) * 180 / std::numbers::pi;
   SurfaceMesh out = mesh.output();
   r.smallest_angle = 60.0;
-  r.all_pass = true;
   for (std::uint32_t t = 0; t < mesh.triangles(); ++t) {
     const Triangle3 tri = mesh.triangle(t);
     r.smallest_angle = std::min(r.smallest_angle, smallest_angle_degrees(tri.a, tri.b, tri.c));
-    if (fails(tri, circumradius2(tri.a, tri.b, tri.c))) r.all_pass = false;
+    if (fails(tri, circumradius2(tri.a, tri.b, tri.c))) ++r.failing;
   }
+  r.all_pass = r.failing == 0;
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <gq/kernel/error.hpp>
+#include <gq/kernel/expression.hpp>
 #include <gq/kernel/surface.hpp>
 #include <gq/mesher/surface_initial.hpp>
 #include <gq/mesher/surface_refine.hpp>
@@ -63,7 +64,8 @@ void check_refined(const char* name, const ImplicitSurface& s, const BigSurface&
   SurfaceRefineReport report;
   const SurfaceMesh m = refine_surface(s, initial, q, &report);
   BOOST_TEST_MESSAGE(name << " size " << size << ": " << m.vertices.size() << " vertices, " << m.triangles.size()
-                          << " triangles, " << report.inserted << " inserted, " << report.flips << " flips, smallest "
+                          << " triangles, " << report.inserted << " inserted (" << report.step1_splits
+                          << " step 1 splits, " << report.edge_splits << " edge splits), " << report.flips << " flips (" << report.refused_flips << " refused), smallest "
                           << report.smallest_angle << " degrees, largest f " << report.largest_f << ", proven angle "
                           << report.proven_angle);
   const TopologyReport t = check_topology(m);
@@ -76,7 +78,8 @@ void check_refined(const char* name, const ImplicitSurface& s, const BigSurface&
   BOOST_TEST(normals_agree_with_gradient(m, s, against));
   BOOST_TEST(count_below(m, 30.0) == 0u);
   BOOST_TEST(report.all_pass);
-  BOOST_TEST(report.no_center + report.not_inserted + report.budget_left == 0u);
+  BOOST_TEST(report.failing == 0u);
+  BOOST_TEST(report.budget_left == 0u);
   double largest = 0;
   for (const auto& tri : m.triangles)
     largest = std::max(largest, circumradius(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]));
@@ -114,6 +117,66 @@ BOOST_AUTO_TEST_CASE(sphere_from_marching_tetrahedra) {
   const auto s = sphere_surface(1.0);
   const SurfaceMesh initial = initial_surface_mesh(*s, Box3{{-1.3, -1.3, -1.3}, {1.3, 1.3, 1.3}}, 0.5);
   check_refined("sphere(1) from marching tetrahedra", *s, big_sphere(1.0), initial, 2, 0.1);
+}
+
+// Marching tetrahedra's meshes of the torus and the genus-2 surface are crude (needles, steep
+// triangles, circumcircles past the surface's features): the cases where a center lands away from
+// its triangle, the surface in-circle test is not symmetric and a flip could make an edge twice.
+BOOST_AUTO_TEST_CASE(torus_ellipsoid_and_genus_2_from_marching_tetrahedra) {
+  const auto torus = torus_surface(1.0, 0.3);
+  const SurfaceMesh t0 = initial_surface_mesh(*torus, Box3{{-1.4, -1.4, -0.4}, {1.4, 1.4, 0.4}}, 0.1);
+  for (const double size : {0.1, 0.03}) check_refined("torus(1,0.3) from marching tetrahedra", *torus, big_torus(1.0, 0.3), t0, 0, size);
+  const auto ellipsoid = ellipsoid_surface(1.0, 0.7, 0.5);
+  const SurfaceMesh e0 = initial_surface_mesh(*ellipsoid, Box3{{-1.2, -0.9, -0.7}, {1.2, 0.9, 0.7}}, 0.1);
+  check_refined("ellipsoid(1,0.7,0.5) from marching tetrahedra", *ellipsoid, big_ellipsoid(1.0, 0.7, 0.5), e0, 2, 0.05);
+  const auto genus2 = expression_surface("(x*(x-1)^2*(x-2) + y^2)^2 + z^2 - 0.03");
+  const SurfaceMesh g0 = initial_surface_mesh(*genus2, Box3{{-0.25, -0.8, -0.3}, {2.25, 0.8, 0.3}}, 0.05);
+  check_refined("genus 2 from marching tetrahedra", *genus2, big_surface(genus2), g0, -2, 0.05);
+}
+
+// Starts too crude for step 1 (the normal turns by more than pi / 2 over a circumcircle): a
+// tetrahedron inscribed in the sphere, the torus from a 6 x 3 grid. Edges are split until the
+// centers can be used.
+BOOST_AUTO_TEST_CASE(starts_too_crude_for_step_1) {
+  const auto sphere = sphere_surface(1.0);
+  SurfaceMesh tetrahedron;
+  const double k = 1 / std::sqrt(3.0);
+  tetrahedron.vertices = {{k, k, k}, {k, -k, -k}, {-k, k, -k}, {-k, -k, k}};
+  tetrahedron.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  check_refined("sphere(1) from a tetrahedron", *sphere, big_sphere(1.0), tetrahedron, 2, 0.1);
+  const auto torus = torus_surface(1.0, 0.3);
+  check_refined("torus(1,0.3) from a 6 x 3 grid", *torus, big_torus(1.0, 0.3), torus_grid(1.0, 0.3, 6, 3), 0, 0.05);
+  check_refined("torus(1,0.3) from an 8 x 4 grid", *torus, big_torus(1.0, 0.3), torus_grid(1.0, 0.3, 8, 4), 0, 0.05);
+}
+
+// A 3 x 3 or 4 x 3 grid of the torus is a torus, but its edges cut across the hole: subdivision
+// cannot make it fine enough, and step 1 says so (a gq::Error, in bounded time) instead of
+// refining without end.
+BOOST_AUTO_TEST_CASE(a_start_that_cuts_across_the_surface_is_refused) {
+  const auto torus = torus_surface(1.0, 0.3);
+  SurfaceQuality q;
+  q.max_radius = 0.05;
+  for (const int nu : {3, 4}) BOOST_CHECK_THROW(refine_surface(*torus, torus_grid(1.0, 0.3, nu, 3), q), Error);
+}
+
+// A budget stops the refinement with a valid mesh and says so.
+BOOST_AUTO_TEST_CASE(budget) {
+  const auto s = torus_surface(1.0, 0.3);
+  const SurfaceMesh initial = initial_surface_mesh(*s, Box3{{-1.4, -1.4, -0.4}, {1.4, 1.4, 0.4}}, 0.1);
+  SurfaceQuality q;
+  q.max_radius = 0.03;
+  q.max_insertions = 100;
+  SurfaceRefineReport report;
+  const SurfaceMesh m = refine_surface(*s, initial, q, &report);
+  BOOST_TEST(report.inserted == 100u);
+  BOOST_TEST(m.vertices.size() == initial.vertices.size() + 100);
+  BOOST_TEST(report.budget_left > 0u);
+  BOOST_TEST(report.failing > 0u);
+  BOOST_TEST(!report.all_pass);
+  const TopologyReport t = check_topology(m);
+  BOOST_TEST(t.closed_manifold);
+  BOOST_TEST(t.oriented);
+  BOOST_TEST(t.euler_characteristic == 0);
 }
 
 BOOST_AUTO_TEST_CASE(bad_input) {

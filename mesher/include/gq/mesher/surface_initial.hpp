@@ -5,11 +5,15 @@
 //  1. Grid. The box is covered by a regular grid of cubes of side `cell`: ceil(extent / cell) cubes
 //     (at least one) along each axis, the grid centered on the box, so it reaches at most half a
 //     cell past each face. F is sampled in doubles at the grid corners.
-//  2. Signs. A corner is negative when F < 0 and positive when F >= 0: an exact zero counts as
-//     positive. This is the sign of F + e for an infinitesimal e > 0, so no sample is zero and the
-//     zero set of the piecewise-linear interpolant is a closed 2-manifold separating the negative
-//     corners from the positive ones (each crossing lies strictly inside its edge, even where it
-//     rounds onto the positive corner).
+//  2. Signs. A corner nearer the surface than initial_surface_snap cells by F's linear model
+//     (|F| < 0.3 cell |grad F|) is snapped onto it: its F is taken as 0. Without the snap the
+//     crossings next to such a corner lie a sliver apart, and those short edges would stay in
+//     every refinement of the mesh (its vertices are kept), forcing it many times finer there
+//     than the size asked for. A corner is negative when F < 0 and positive when F >= 0: an exact
+//     zero (snapped or not) counts as positive. This is the sign of F + e for an infinitesimal
+//     e > 0, so no sample is zero and the zero set of the piecewise-linear interpolant is a closed
+//     2-manifold separating the negative corners from the positive ones (each crossing lies
+//     strictly inside its edge, even where it rounds onto the positive corner).
 //  3. Tetrahedra. Each cube is cut into the six tetrahedra of the Kuhn (Freudenthal) split: for
 //     each order of the three axes, the path 000 -> one axis -> two axes -> 111. Every cube is cut
 //     alike, so the faces of neighbouring cubes are cut along the same diagonals.
@@ -54,6 +58,9 @@
 #include <gq/mesher/surface_mesh.hpp>
 
 namespace gq {
+
+/// The snap of step 2 above, in cells.
+inline constexpr double initial_surface_snap = 0.3;
 
 /// The most grid cubes initial_surface_mesh() accepts: 2^24.
 inline constexpr double max_initial_surface_cells = 16777216.0;

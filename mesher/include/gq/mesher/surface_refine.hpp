@@ -15,6 +15,19 @@
 // report gives the largest f of the inserted centers (their proven bounds over the triangles'
 // circumradii) and the angle bound that follows.
 //
+// Step 1: before any flip, the longest edge of every triangle over whose circumcircle the
+// surface's normal turns by pi / 2 or more (judged at its vertices and its surface circumcenter),
+// or that has no certified center, is split at a certified surface point near its midpoint,
+// largest first, until no such triangle is left; then flips make the mesh surface-Delaunay. A flip
+// is refused when its new edge exists already, when a new triangle would face away from the
+// surface's normal (cosine below 0.1) or fold onto its neighbour, or when it would bring back an
+// edge the same pass removed. A point is inserted on an edge instead of inside a triangle when
+// that makes its triangles face the normal better, and not at all when neither faces it.
+//
+// A failing triangle whose center is not certified (larger than the surface's features), cannot be
+// placed, or does not destroy the triangle (on a crude start) has its longest edge split at a
+// certified surface point instead.
+//
 // Boundaries (Algorithm B's step 6, Split) are not part of this function: it meshes closed
 // surfaces.
 #pragma once
@@ -50,12 +63,27 @@ struct SurfaceRefineReport {
   std::size_t inserted = 0;  ///< surface circumcenters inserted
   std::size_t flips = 0;     ///< edge flips (the initial surface-Delaunay pass included)
   std::size_t initial_flips = 0;
-  /// Flips the in-circle test asked for but refused, as they would have turned a triangle against
-  /// the surface's gradient.
+  /// Flips the in-circle test asked for but refused: they would have turned a triangle against the
+  /// surface's gradient, or brought back an edge the same pass of flips removed (on a crude mesh
+  /// the surface in-circle test is not symmetric and flips could cycle).
   std::size_t refused_flips = 0;
-  /// Failing triangles left: no certified center (no root or uncertain), a center that rounds onto
-  /// a vertex, or the budget.
-  std::size_t no_center = 0, not_inserted = 0, budget_left = 0;
+  /// Edge splits: a failing triangle without a certified center (no root or uncertain: a triangle
+  /// larger than the surface's features), whose center could not be placed, or that was still
+  /// standing after its center's insertion, has its longest edge split at a certified surface
+  /// point near the edge's midpoint (the paper's step 1 subdivision). no_center counts the first
+  /// kind.
+  std::size_t edge_splits = 0, no_center = 0;
+  /// Edges split by step 1 (before the first flip): those of triangles over whose circumcircle the
+  /// surface's normal turns by pi / 2 or more, or that have no certified center.
+  std::size_t step1_splits = 0;
+  /// Failing triangles over whose circumcircle the surface's normal turns by pi / 2 or more (step
+  /// 1's condition fails: the center is not inserted, an edge is split instead).
+  std::size_t too_curved = 0;
+  /// Tries where nothing could be inserted (the center and the edge point fall on vertices or are
+  /// not certified), and failing triangles the budget left.
+  std::size_t not_inserted = 0, budget_left = 0;
+  /// Triangles of the output that fail the criteria (0 when all_pass).
+  std::size_t failing = 0;
   /// The largest bound / circumradius of the inserted centers, and the angle bound of section 5 that
   /// follows from it: arcsin((1 - f) / 2), in degrees (30 for f = 0).
   double largest_f = 0.0;
@@ -69,8 +97,11 @@ struct SurfaceRefineReport {
 /// outward), into a surface-Delaunay mesh whose triangles all pass `quality`, or as far as the
 /// budget allows (the report says). Post: the result is a closed, consistently oriented manifold
 /// with the same Euler characteristic, every vertex of `initial` kept. Throws gq::Error for bad
-/// options or an initial mesh that is not a closed oriented manifold, gq::Cancelled from the
-/// progress callback.
+/// options, an initial mesh that is not a closed oriented manifold, or one that step 1 cannot make
+/// fine enough (after 256 edge splits per initial triangle, or at edges 4096 times shorter than the
+/// longest initial one, triangles still have the normal turning by 90 degrees over their
+/// circumcircles: edges that cut across the surface's features); gq::Cancelled from the progress
+/// callback.
 SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial, const SurfaceQuality& quality = {},
                            SurfaceRefineReport* report = nullptr);
 
