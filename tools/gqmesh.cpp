@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
       }
       return run_predicates(std::string(args[1]));
     }
+    if (args[0] == "surface") return gq::tools::run_surface({args.begin() + 1, args.end()});
     if (args[0] == "circumcenter") return gq::tools::run_circumcenter({args.begin() + 1, args.end()});
     if (args[0] == "incircle") return gq::tools::run_incircle({args.begin() + 1, args.end()});
     if (gq::tools::is_triangulate_command(args)) return gq::tools::run_triangulate(args);

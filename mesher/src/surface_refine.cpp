@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <numbers>
 #include <queue>
 #include <string>
@@ -467,6 +468,24 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
   SurfaceRefineReport& r = report != nullptr ? *report : local;
   r = {};
   Mesh mesh(s, initial);
+  {
+    // Bounds below what the certified solver resolves (its bounds are about 1e-15 of the extent;
+    // ten times that, rounded up) would refine without end.
+    Box3 b{initial.vertices[0], initial.vertices[0]};
+    for (const Point3& p : initial.vertices) {
+      b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y), std::min(b.lo.z, p.z)};
+      b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y), std::max(b.hi.z, p.z)};
+    }
+    const double extent = std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z});
+    const double finest = 1e-13 * extent;
+    if (quality.max_radius < finest || quality.max_distance < finest) {
+      char text[160];
+      std::snprintf(text, sizeof text, "a size or distance bound below %.3g (1e-13 of the mesh's extent %.6g)", finest,
+                    extent);
+      throw Error(std::string("refine_surface: ") + text +
+                  " is finer than the certified surface circumcenters resolve; use a larger one");
+    }
+  }
 
   // Step 1: split the longest edge of every triangle over whose circumcircle the surface's normal
   // turns by pi / 2 or more (or that has no certified center), largest first, until none is left

@@ -184,6 +184,12 @@ BOOST_AUTO_TEST_CASE(bad_input) {
   SurfaceQuality q;
   q.min_angle = 40;
   BOOST_CHECK_THROW(refine_surface(*s, icosahedron(1.0), q), Error);
+  q.min_angle = 30;
+  q.max_radius = 1e-15;  // finer than the certified centers resolve
+  BOOST_CHECK_THROW(refine_surface(*s, icosahedron(1.0), q), Error);
+  q.max_radius = 1.0;
+  q.max_distance = 1e-14;
+  BOOST_CHECK_THROW(refine_surface(*s, icosahedron(1.0), q), Error);
   SurfaceMesh open = icosahedron(1.0);
   open.triangles.pop_back();
   BOOST_CHECK_THROW(refine_surface(*s, open), Error);

@@ -65,6 +65,24 @@ gq_cli_test(cli_incircle_without_a_center EXIT 0 ARGS incircle "sphere(1)" 5 5 5
 gq_cli_test(cli_incircle_needs_twelve_numbers EXIT 2 ARGS incircle "sphere(1)" 0 0 0 STDERR "twelve numbers")
 gq_cli_test(cli_circumcenter_rejects_a_degenerate_triangle EXIT 1 ARGS circumcenter "sphere(1)" 0 0 0 1 1 1 2 2 2 STDERR "degenerate")
 
+# The surface mesher (Chew's Algorithm B) on closed surfaces; the meshes themselves are checked by
+# the mesher's tests (tests/mesher/surface_refine_test.cpp).
+gq_cli_test(cli_surface_sphere_writes_an_obj EXIT 0 ARGS surface "sphere(1)" --size 0.2 -o ${CMAKE_CURRENT_BINARY_DIR}/sphere.obj
+            STDOUT "^sphere[(]1[)]: [0-9]+ vertices, [0-9]+ triangles; smallest angle 3[0-9.]+ degrees; written to .*sphere[.]obj\n$" QUIET)
+gq_cli_test(cli_surface_verbose_torus EXIT 0 ARGS surface "torus(1,0.3)" --size 0.1 --angle 32 -V
+            STDOUT "smallest angle 3[2-9].*proven angle bound 3[0-9.]+ degrees.*largest distance to the surface.*angle histogram" QUIET)
+gq_cli_test(cli_surface_implicit_genus_2 EXIT 0
+            ARGS surface "implicit(\"(x*(x-1)^2*(x-2)+y^2)^2+z^2-0.03\",-0.3,-0.8,-0.3,2.3,0.8,0.3)" --size 0.1 --distance 0.01
+            STDOUT "triangles; smallest angle 3[0-9.]+ degrees\n$" QUIET)
+gq_cli_test(cli_surface_refuses_a_cap_for_now EXIT 1 ARGS surface "cap(1,1)" STDERR "does not mesh boundaries yet")
+gq_cli_test(cli_surface_rejects_a_bad_spec EXIT 1 ARGS surface "cube(1)" STDERR "unknown surface 'cube'")
+gq_cli_test(cli_surface_rejects_a_bad_angle EXIT 1 ARGS surface "sphere(1)" --angle 40 STDERR "34")
+gq_cli_test(cli_surface_rejects_a_bad_size EXIT 1 ARGS surface "sphere(1)" --size -1 STDERR "positive")
+gq_cli_test(cli_surface_rejects_a_size_it_cannot_resolve EXIT 1 ARGS surface "sphere(1)" --size 1e-15 STDERR "resolve")
+gq_cli_test(cli_surface_rejects_a_bad_file EXIT 1 ARGS surface "sphere(1)" -o out.stl STDERR "[.]obj")
+gq_cli_test(cli_surface_rejects_an_unknown_option EXIT 2 ARGS surface "sphere(1)" --frobnicate STDERR "frobnicate")
+gq_cli_test(cli_surface_needs_a_spec EXIT 2 ARGS surface STDERR "SPEC")
+
 gq_cli_test(cli_predicates_on_hard_cases_exits_0 EXIT 0 ARGS predicates ${hard_cases}
             STDOUT "\n[0-9]+ cases; the plain double determinant gets [0-9]+ of them wrong\n$" QUIET)
 # One line per case: line number, predicate, exact sign (signs plain from the geometry).

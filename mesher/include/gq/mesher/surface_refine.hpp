@@ -97,7 +97,8 @@ struct SurfaceRefineReport {
 /// outward), into a surface-Delaunay mesh whose triangles all pass `quality`, or as far as the
 /// budget allows (the report says). Post: the result is a closed, consistently oriented manifold
 /// with the same Euler characteristic, every vertex of `initial` kept. Throws gq::Error for bad
-/// options, an initial mesh that is not a closed oriented manifold, or one that step 1 cannot make
+/// options (a size or distance bound below 1e-13 of the initial mesh's extent: finer than the
+/// certified centers resolve), an initial mesh that is not a closed oriented manifold, or one that step 1 cannot make
 /// fine enough (after 256 edge splits per initial triangle, or at edges 4096 times shorter than the
 /// longest initial one, triangles still have the normal turning by 90 degrees over their
 /// circumcircles: edges that cut across the surface's features); gq::Cancelled from the progress
