@@ -187,7 +187,17 @@ class Parser {
 
 // double
 double from_constant(double v, double) { return v; }
-double ipow(double a, int n) { return std::pow(a, n); }
+// x^n by squaring for 0 <= n <= 64 (a few roundings, like the interval versions, and several times
+// faster than std::pow); the rest by std::pow.
+double ipow(double a, int n) {
+  if (n < 0 || n > 64) return std::pow(a, n);
+  double r = 1, b = a;
+  for (unsigned m = static_cast<unsigned>(n); m != 0; m >>= 1) {
+    if ((m & 1) != 0) r *= b;
+    if (m > 1) b *= b;
+  }
+  return r;
+}
 double fpow(double a, double b) { return std::pow(a, b); }
 
 // Interval: libm results widened by one ulp each way (see the header).
@@ -526,6 +536,13 @@ Vector3 Expression::gradient(const Point3& p) const {
   return {r.d[0], r.d[1], r.d[2]};
 }
 
+double Expression::value_and_gradient(const Point3& p, Vector3& g) const {
+  const Dual<double> v[3] = {make(p.x, 1.0, 0.0, 0.0), make(p.y, 0.0, 1.0, 0.0), make(p.z, 0.0, 0.0, 1.0)};
+  const Dual<double> r = run(program_, v);
+  g = {r.d[0], r.d[1], r.d[2]};
+  return r.v;
+}
+
 Interval Expression::value(const IntervalBox3& b) const {
   const Interval v[3] = {b.x, b.y, b.z};
   return run(program_, v);
@@ -558,6 +575,7 @@ class ExpressionSurface final : public ImplicitSurface, public detail::UpwardSur
   explicit ExpressionSurface(Expression f) : f_(std::move(f)), name_("implicit(\"" + f_.text() + "\")") {}
   double value(const Point3& p) const override { return f_.value(p); }
   Vector3 gradient(const Point3& p) const override { return f_.gradient(p); }
+  double value_and_gradient(const Point3& p, Vector3& g) const override { return f_.value_and_gradient(p, g); }
   Interval value(const IntervalBox3& b) const override { return f_.value(b); }
   std::array<Interval, 3> gradient(const IntervalBox3& b) const override { return f_.gradient(b); }
   bool has_big_enclosures() const override { return true; }

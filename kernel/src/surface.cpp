@@ -391,7 +391,9 @@ Start start(const ImplicitSurface& s, const Triangle3& t, double range_factor) {
   int iterations = 0;
   for (int k = 0; k < 60; ++k) {
     const Point3 p = o + u * n;
-    const double step = s.value(p) / dot(s.gradient(p), n);
+    Vector3 g;
+    const double f = s.value_and_gradient(p, g);
+    const double step = f / dot(g, n);
     if (!std::isfinite(step)) break;
     u -= step;
     ++iterations;
@@ -509,8 +511,15 @@ Sign decided_sign(UncertainSign u) { return u == UncertainSign::positive ? Sign:
 SurfaceInCircle surface_incircle(const ImplicitSurface& s, const Point3& a, const Point3& b, const Point3& c,
                                  const Point3& d, double range_factor) {
   require(is_finite(d), "surface_incircle: d is not finite");
+  return surface_incircle(s, {a, b, c}, surface_circumcenter(s, {a, b, c}, range_factor), d, range_factor);
+}
+
+SurfaceInCircle surface_incircle(const ImplicitSurface& s, const Triangle3& t, const SurfaceCenter& center,
+                                 const Point3& d, double range_factor) {
+  require(is_finite(d), "surface_incircle: d is not finite");
+  const Point3& a = t.a;
   SurfaceInCircle out;
-  out.center = surface_circumcenter(s, {a, b, c}, range_factor);
+  out.center = center;
   out.precision = out.center.precision;
   if (out.center.status != CenterStatus::certified && out.center.status != CenterStatus::several_roots) {
     out.how = InCircleHow::no_center;
@@ -528,7 +537,6 @@ SurfaceInCircle surface_incircle(const ImplicitSurface& s, const Point3& a, cons
   }
   // The center again, tighter: its enclosure in MPFR intervals at growing precision.
   if (s.has_big_enclosures()) {
-    const Triangle3 t{a, b, c};
     const Start st = start(s, t, range_factor);
     for (const int bits : retry_bits) {
       const BigInterval::Precision scope(bits);

@@ -134,17 +134,6 @@ class EdgeSet {
   std::unordered_set<std::uint64_t> many_;
 };
 
-// Step 1's condition: the surface's normal varies by less than pi / 2 over the triangle's
-// circumcircle, judged at its vertices and its surface circumcenter c (in doubles: it chooses
-// between inserting the center and splitting an edge, and either way is safe).
-bool normals_agree(const ImplicitSurface& s, const Triangle3& t, const SurfaceCenter& c) {
-  const Vector3 g[4] = {s.gradient(t.a), s.gradient(t.b), s.gradient(t.c), s.gradient(c.point)};
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j)
-      if (!(dot(g[i], g[j]) > 0)) return false;
-  return true;
-}
-
 // A triangle in a queue, largest first (ties: the lower index), with the version it had when
 // queued (stale entries are skipped). size: the squared longest edge (step 1) or circumradius.
 struct Item {
@@ -183,12 +172,47 @@ class Mesh {
     for (const Point3& p : pts_)
       if (!is_finite(p)) throw Error("refine_surface: a vertex of the initial mesh is not finite");
     version_.assign(nt, 0);
+    normal_.reserve(pts_.size());
+    for (const Point3& p : pts_) normal_.push_back(unit_normal(p));
+  }
+
+  // The surface's unit normal at p (grad F / |grad F|; zero where the gradient is zero or not
+  // finite). Each vertex keeps its own.
+  Vector3 unit_normal(const Point3& p) const {
+    const Vector3 g = s_.gradient(p);
+    const double len = std::sqrt(dot(g, g));
+    return len > 0 && std::isfinite(len) ? Vector3{g.x / len, g.y / len, g.z / len} : Vector3{0, 0, 0};
+  }
+
+  // Step 1's condition: the surface's normal varies by less than pi / 2 over triangle t's
+  // circumcircle, judged at its vertices and its surface circumcenter, whose normal is nc (in
+  // doubles: it chooses between inserting the center and splitting an edge, and either way is
+  // safe).
+  bool normals_agree(std::uint32_t t, const Vector3& nc) const {
+    const Vector3 g[4] = {normal_[tv_[3 * t]], normal_[tv_[3 * t + 1]], normal_[tv_[3 * t + 2]], nc};
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (!(dot(g[i], g[j]) > 0)) return false;
+    return true;
   }
 
   std::size_t triangles() const { return tv_.size() / 3; }
   const Point3& point(std::uint32_t v) const { return pts_[v]; }
   Triangle3 triangle(std::uint32_t t) const { return {pts_[tv_[3 * t]], pts_[tv_[3 * t + 1]], pts_[tv_[3 * t + 2]]}; }
   std::uint32_t version(std::uint32_t t) const { return version_[t]; }
+  // The surface circumcenter of triangle t (none for a degenerate one), computed once per version
+  // of the triangle: the flips test several points against it, and the refinement inserts it.
+  const SurfaceCenter& center(std::uint32_t t) {
+    if (center_.size() < version_.size()) {
+      center_.resize(version_.size());
+      center_version_.resize(version_.size(), 0);
+    }
+    if (center_version_[t] != version_[t] + 1) {
+      center_[t] = center_of(s_, triangle(t));
+      center_version_[t] = version_[t] + 1;
+    }
+    return center_[t];
+  }
   std::size_t flips = 0;
   std::size_t refused_flips = 0;
 
@@ -202,7 +226,7 @@ class Mesh {
       const std::uint32_t ko = opp_[k];
       const std::uint32_t a = tv_[k], b = tv_[next(k)], c = tv_[prev(k)], d = tv_[ko];
       if (a == d) continue;
-      const SurfaceInCircle in = incircle(a, b, c, d);
+      const SurfaceInCircle in = incircle(k / 3, d);
       // Without a certified center (a sliver, whose circle is larger than the surface's features),
       // the intrinsic criterion: the angles facing the edge sum to more than pi.
       if (in.how == InCircleHow::no_center ? !(opposite_angles(a, b, c, d) > std::numbers::pi * (1 + 0x1p-40))
@@ -237,16 +261,14 @@ class Mesh {
     legalize(todo, changed);
   }
 
-  // The triangle whose region, seen along the surface normal at p, holds p, walking from triangle
-  // t; with `edge` the corner facing the edge p lies on (none inside). False when the walk does not
+  // The triangle whose region, seen along the surface normal g at p (unit), holds p, walking from
+  // triangle t; with `edge` the corner facing the edge p lies on (none inside). False when the walk does not
   // arrive within max_walk steps (p lies within t's circumcircle, a few triangles away; far from
   // p the side tests, made against p's normal, can send a walk round in circles) or p is a vertex.
   static constexpr std::size_t max_walk = 1024;
-  bool locate(std::uint32_t t, const Point3& p, std::uint32_t& found, std::uint32_t& edge) const {
-    const Vector3 g = s_.gradient(p);
-    const double len = std::sqrt(dot(g, g));
-    if (!(len > 0 && std::isfinite(len))) return false;
-    const double scale = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z), 1e-300}) * 0x1p-20 / len;
+  bool locate(std::uint32_t t, const Point3& p, const Vector3& g, std::uint32_t& found, std::uint32_t& edge) const {
+    if (!(dot(g, g) > 0)) return false;
+    const double scale = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z), 1e-300}) * 0x1p-20;
     const double q[3] = {p.x + scale * g.x, p.y + scale * g.y, p.z + scale * g.z};  // above p (outward)
     const double pp[3] = {p.x, p.y, p.z};
     // (The predicate is exact and q the same throughout, so an edge's two sides agree: the walk
@@ -314,13 +336,14 @@ class Mesh {
     return best;
   }
 
-  // Inserts p in triangle t (edge == none) or on the edge facing corner `edge` of t; the new
+  // Inserts p (with its unit normal) in triangle t (edge == none) or on the edge facing corner `edge` of t; the new
   // triangles are appended to `changed`, and the edges to check are legalized (unless not asked:
   // step 1's subdivision).
-  void insert(const Point3& p, std::uint32_t t, std::uint32_t edge, std::vector<std::uint32_t>& changed,
-              bool then_legalize = true) {
+  void insert(const Point3& p, const Vector3& normal, std::uint32_t t, std::uint32_t edge,
+              std::vector<std::uint32_t>& changed, bool then_legalize = true) {
     const auto ip = static_cast<std::uint32_t>(pts_.size());
     pts_.push_back(p);
+    normal_.push_back(normal);
     std::vector<std::uint32_t> todo;
     if (edge == none) {
       const std::uint32_t k0 = 3 * t, a = tv_[k0], b = tv_[k0 + 1], c = tv_[k0 + 2];
@@ -388,13 +411,9 @@ class Mesh {
     opp_[k] = ko;
     opp_[ko] = k;
   }
-  // The surface in-circle test; a degenerate a b c (collinear) has no center.
-  SurfaceInCircle incircle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
-    try {
-      return surface_incircle(s_, pts_[a], pts_[b], pts_[c], pts_[d]);
-    } catch (const Error&) {
-      return {};
-    }
+  // The surface in-circle test of d against triangle t, with t's center kept.
+  SurfaceInCircle incircle(std::uint32_t t, std::uint32_t d) {
+    return surface_incircle(s_, triangle(t), center(t), pts_[d]);
   }
   // Whether the vertex at corner k has d as a neighbour: a turn round it, triangle by triangle
   // (the corner of the same vertex in the triangle across the edge from it to tv[next(k)] is
@@ -417,7 +436,7 @@ class Mesh {
     };
     return angle(a, b, c) + angle(d, c, b);
   }
-  // (a, b, d) and (d, c, a) both facing outward, along the gradient at their centroids by at
+  // (a, b, d) and (d, c, a) both facing outward, along the mean of their vertices' normals by at
   // least min_facing, and not folded onto each other (their normals within pi / 2): a flip never
   // folds the mesh.
   bool flip_keeps_orientation(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
@@ -425,8 +444,7 @@ class Mesh {
       return cross(sub(pts_[y], pts_[x]), sub(pts_[z], pts_[x]));
     };
     const auto outward = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z, const Vector3& n) {
-      const Point3 &p = pts_[x], &q = pts_[y], &r = pts_[z];
-      const Vector3 g = s_.gradient(Point3{(p.x + q.x + r.x) / 3, (p.y + q.y + r.y) / 3, (p.z + q.z + r.z) / 3});
+      const Vector3 g = normal_[x] + normal_[y] + normal_[z];
       return dot(n, g) > min_facing * std::sqrt(dot(n, n) * dot(g, g));
     };
     const Vector3 n1 = normal(a, b, d), n2 = normal(d, c, a);
@@ -454,6 +472,9 @@ class Mesh {
   std::vector<Point3> pts_;
   std::vector<std::uint32_t> tv_, opp_;
   std::vector<std::uint32_t> version_;
+  std::vector<Vector3> normal_;  // per vertex: the surface's unit normal
+  std::vector<SurfaceCenter> center_;
+  std::vector<std::uint32_t> center_version_;  // version + 1 of the triangle center_ was made for; 0: none
 };
 
 }  // namespace
@@ -495,8 +516,9 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
     std::priority_queue<Item> queue;
     const auto check = [&](std::uint32_t t) {
       const Triangle3 tri = mesh.triangle(t);
-      const SurfaceCenter c = center_of(s, tri);
-      if ((c.status == CenterStatus::certified || c.status == CenterStatus::several_roots) && normals_agree(s, tri, c))
+      const SurfaceCenter& c = mesh.center(t);
+      if ((c.status == CenterStatus::certified || c.status == CenterStatus::several_roots) &&
+          mesh.normals_agree(t, mesh.unit_normal(c.point)))
         return;
       const double longest = std::max({dot(sub(tri.b, tri.a), sub(tri.b, tri.a)), dot(sub(tri.c, tri.b), sub(tri.c, tri.b)),
                                        dot(sub(tri.a, tri.c), sub(tri.a, tri.c))});
@@ -537,7 +559,7 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
         continue;
       }
       changed.clear();
-      mesh.insert(e.point, item.t, 3 * item.t + corner, changed, false);
+      mesh.insert(e.point, mesh.unit_normal(e.point), item.t, 3 * item.t + corner, changed, false);
       ++r.inserted;
       ++r.step1_splits;
       for (const std::uint32_t t : changed) check(t);
@@ -584,11 +606,11 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
   std::size_t skipped = 0;
   // Locates p from triangle t and inserts it (false: not located, a vertex, or the budget spent);
   // the triangles changed are graded again.
-  const auto try_insert = [&](std::uint32_t t, const Point3& p) {
+  const auto try_insert = [&](std::uint32_t t, const Point3& p, const Vector3& normal) {
     std::uint32_t at = 0, edge = none;
-    if (r.inserted >= quality.max_insertions || !mesh.locate(t, p, at, edge)) return false;
+    if (r.inserted >= quality.max_insertions || !mesh.locate(t, p, normal, at, edge)) return false;
     changed.clear();
-    mesh.insert(p, at, edge, changed);
+    mesh.insert(p, normal, at, edge, changed);
     ++r.inserted;
     std::sort(changed.begin(), changed.end());
     changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
@@ -614,12 +636,14 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
     // on the queue: its next try finds its center and the edge point taken (vertices), so each
     // triangle costs at most a few tries.
     bool placed = false;
-    const SurfaceCenter c = center_of(s, tri);
-    if (c.status != CenterStatus::certified && c.status != CenterStatus::several_roots) {
+    const SurfaceCenter c = mesh.center(item.t);
+    const bool has_center = c.status == CenterStatus::certified || c.status == CenterStatus::several_roots;
+    const Vector3 nc = has_center ? mesh.unit_normal(c.point) : Vector3{0, 0, 0};
+    if (!has_center) {
       ++r.no_center;
-    } else if (!normals_agree(s, tri, c)) {
+    } else if (!mesh.normals_agree(item.t, nc)) {
       ++r.too_curved;
-    } else if (try_insert(item.t, c.point)) {
+    } else if (try_insert(item.t, c.point, nc)) {
       placed = true;
       r.largest_f = std::max(r.largest_f, c.bound / std::sqrt(item.size));
     }
@@ -627,7 +651,7 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
       std::uint32_t corner = 0;
       const SurfaceCenter e = edge_point(s, tri, corner);
       if (e.status == CenterStatus::certified || e.status == CenterStatus::several_roots) {
-        if (try_insert(item.t, e.point)) {
+        if (try_insert(item.t, e.point, mesh.unit_normal(e.point))) {
           placed = true;
           ++r.edge_splits;
         }

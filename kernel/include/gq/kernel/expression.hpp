@@ -49,6 +49,9 @@ class Expression {
   double value(const Point3& p) const;
   /// The gradient by forward differentiation (exact derivative rules, rounded arithmetic).
   Vector3 gradient(const Point3& p) const;
+  /// The value and the gradient from one pass (the gradient's forward differentiation carries the
+  /// value).
+  double value_and_gradient(const Point3& p, Vector3& g) const;
   /// Enclosures over a box: every value of the function (of its gradient) at a point of the box.
   Interval value(const IntervalBox3& b) const;
   std::array<Interval, 3> gradient(const IntervalBox3& b) const;

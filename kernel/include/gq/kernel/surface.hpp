@@ -47,6 +47,12 @@ class ImplicitSurface {
   virtual ~ImplicitSurface() = default;
   virtual double value(const Point3& p) const = 0;
   virtual Vector3 gradient(const Point3& p) const = 0;
+  /// Both at once, for Newton's method (the default calls the two above; a surface that gets the
+  /// value with the gradient, as by automatic differentiation, overrides it).
+  virtual double value_and_gradient(const Point3& p, Vector3& g) const {
+    g = gradient(p);
+    return value(p);
+  }
   virtual Interval value(const IntervalBox3& b) const = 0;
   virtual std::array<Interval, 3> gradient(const IntervalBox3& b) const = 0;
   /// What the surface is, for messages: "sphere(1)".
@@ -148,6 +154,11 @@ struct SurfaceInCircle {
 /// nearest is used, as by surface_circumcenter. Throws as surface_circumcenter does, and if d is
 /// not finite.
 SurfaceInCircle surface_incircle(const ImplicitSurface& s, const Point3& a, const Point3& b, const Point3& c,
+                                 const Point3& d, double range_factor = 1.0);
+
+/// The same test with the center of t known: `center` must be surface_circumcenter(s, t,
+/// range_factor)'s answer (a mesher keeps it per triangle and tests several points against it).
+SurfaceInCircle surface_incircle(const ImplicitSurface& s, const Triangle3& t, const SurfaceCenter& center,
                                  const Point3& d, double range_factor = 1.0);
 
 /// "decided in double intervals", "decided in MPFR intervals", "tie", "no certified center".
