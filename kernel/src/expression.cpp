@@ -11,7 +11,9 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "detail/interval_functions.hpp"
 #include "detail/upward.hpp"
@@ -499,21 +501,34 @@ bool is_unary(Kind k) {
 }
 
 template <class T>
-T run(const std::vector<Op>& program, const T vars[3]) {
-  std::vector<T> stack;
-  stack.reserve(program.size());
+T run_on(const std::vector<Op>& program, const T vars[3], T* stack) {
+  std::size_t top = 0;  // the stack's size
   for (const Op& op : program) {
     if (is_leaf(op.kind)) {
-      stack.push_back(leaf(op.kind, op.number, vars));
+      stack[top++] = leaf(op.kind, op.number, vars);
     } else if (is_unary(op.kind)) {
-      stack.back() = apply(op.kind, stack.back(), stack.back(), op.number);
+      stack[top - 1] = apply(op.kind, stack[top - 1], stack[top - 1], op.number);
     } else {
-      const T b = stack.back();
-      stack.pop_back();
-      stack.back() = apply(op.kind, stack.back(), b, op.number);
+      --top;
+      stack[top - 1] = apply(op.kind, stack[top - 1], stack[top], op.number);
     }
   }
-  return stack.back();
+  return stack[top - 1];
+}
+
+// The stack holds at most one value per operation: on the machine stack for the plain types and
+// short programs (no allocation per evaluation: the mesher evaluates millions of times), else on
+// the heap.
+template <class T>
+T run(const std::vector<Op>& program, const T vars[3]) {
+  if constexpr (std::is_trivially_copyable_v<T>) {
+    if (program.size() <= 64) {
+      T stack[64];
+      return run_on(program, vars, stack);
+    }
+  }
+  std::vector<T> stack(program.size());
+  return run_on(program, vars, stack.data());
 }
 
 }  // namespace

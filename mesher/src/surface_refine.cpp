@@ -225,7 +225,7 @@ class Mesh {
       todo.pop_back();
       const std::uint32_t ko = opp_[k];
       const std::uint32_t a = tv_[k], b = tv_[next(k)], c = tv_[prev(k)], d = tv_[ko];
-      if (a == d) continue;
+      if (a == d || outside_every_center(a, b, c, d)) continue;
       const SurfaceInCircle in = incircle(k / 3, d);
       // Without a certified center (a sliver, whose circle is larger than the surface's features),
       // the intrinsic criterion: the angles facing the edge sum to more than pi.
@@ -411,6 +411,28 @@ class Mesh {
     opp_[k] = ko;
     opp_[ko] = k;
   }
+  // Whether d is outside the sphere about every point of a b c's line of centers within the
+  // solver's range (the circumcenter w plus t times the unit normal, |t| <= R): then it is outside
+  // the surface circumcircle, wherever the surface center lies in range, and the edge stays
+  // without a solve (most edges checked after an insertion). On that line |d - c|^2 - |a - c|^2 is
+  // |d - w|^2 - R^2 - 2 t n.(d - a): the test asks its least value over the range to be positive
+  // by a margin (1e-6 relative) far above the rounding of w in doubles; triangles with an angle
+  // under 1e-4 radians, where w's rounding grows, go to the full test.
+  bool outside_every_center(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
+    const Vector3 B = sub(pts_[b], pts_[a]), C = sub(pts_[c], pts_[a]), D = sub(pts_[d], pts_[a]);
+    const Vector3 n = cross(B, C);
+    const double n2 = dot(n, n), b2 = dot(B, B), c2 = dot(C, C);
+    if (!(n2 > 1e-8 * b2 * c2)) return false;
+    const Vector3 u = cross(C, n), v = cross(n, B);
+    const double k = 0.5 / n2;
+    const Vector3 w{k * (b2 * u.x + c2 * v.x), k * (b2 * u.y + c2 * v.y), k * (b2 * u.z + c2 * v.z)};
+    const double r2 = dot(w, w);
+    const Vector3 dw = sub(Point3{D.x, D.y, D.z}, Point3{w.x, w.y, w.z});
+    const double dw2 = dot(dw, dw);
+    const double height = std::fabs(dot(n, D)) / std::sqrt(n2);  // of d over the plane of a b c
+    return dw2 - r2 - 2 * std::sqrt(r2) * height > 1e-6 * (dw2 + r2);
+  }
+
   // The surface in-circle test of d against triangle t, with t's center kept.
   SurfaceInCircle incircle(std::uint32_t t, std::uint32_t d) {
     return surface_incircle(s_, triangle(t), center(t), pts_[d]);
