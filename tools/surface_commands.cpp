@@ -148,6 +148,8 @@ int run_surface(const std::vector<std::string_view>& args) {
       q.max_insertions = static_cast<std::size_t>(n);
     } else if (a == "-o") {
       out = value("a FILE (.obj, .ply, .vtk, .msh or .off)");
+    } else if (a == "--largest-first") {
+      q.order = SurfaceOrder::largest_first;
     } else if (a == "-V") {
       verbose = true;
     } else {
@@ -272,7 +274,9 @@ std::string surface_help() {
          "      least DEG (default 30, at most 34), every circumradius at most H, every triangle within\n"
          "      EPS of the surface. FILE ends in .obj, .ply, .vtk, .msh or .off. --cell C sets the cell of\n"
          "      the marching-tetrahedra start (it must resolve the surface), --budget N the most vertices\n"
-         "      to add; -V prints the counts, the angle histogram, the distances and the proven angle.\n"
+         "      to add, --largest-first takes the largest failing triangle first (Chew's order; the\n"
+         "      default takes the worst-shaped); -V prints the counts, the angle histogram, the\n"
+         "      distances and the proven angle.\n"
          "  gqmesh circumcenter SPEC ax ay az bx by bz cx cy cz\n"
          "      the surface circumcenter of the triangle a b c on SPEC (sphere(r), ellipsoid(a,b,c),\n"
          "      torus(R,r), implicit(\"EXPR\",xmin,ymin,zmin,xmax,ymax,zmax) with EXPR in x, y, z using\n"

@@ -620,7 +620,13 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
   const auto grade = [&](std::uint32_t t) {
     const Triangle3 tri = mesh.triangle(t);
     const double r2 = circumradius2(tri.a, tri.b, tri.c);
-    if (fails(tri, r2)) queue.push({r2, t, mesh.version(t)});
+    if (fails(tri, r2)) {
+      // Worst shape first: the largest circumradius-to-shortest-edge ratio (the smallest angle).
+      const double e2 = std::min({dot(sub(tri.b, tri.a), sub(tri.b, tri.a)), dot(sub(tri.c, tri.b), sub(tri.c, tri.b)),
+                                  dot(sub(tri.a, tri.c), sub(tri.a, tri.c))});
+      const double key = quality.order == SurfaceOrder::largest_first ? r2 : r2 / e2;
+      queue.push({key, t, mesh.version(t)});
+    }
   };
   for (std::uint32_t t = 0; t < mesh.triangles(); ++t) grade(t);
 

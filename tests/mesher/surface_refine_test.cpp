@@ -58,9 +58,10 @@ double circumradius(const Point3& a, const Point3& b, const Point3& c) {
 }
 
 void check_refined(const char* name, const ImplicitSurface& s, const BigSurface& big, const SurfaceMesh& initial,
-                   long long chi, double size) {
+                   long long chi, double size, SurfaceOrder order = SurfaceOrder::worst_shape_first) {
   SurfaceQuality q;
   q.max_radius = size;
+  q.order = order;
   SurfaceRefineReport report;
   const SurfaceMesh m = refine_surface(s, initial, q, &report);
   BOOST_TEST_MESSAGE(name << " size " << size << ": " << m.vertices.size() << " vertices, " << m.triangles.size()
@@ -126,6 +127,8 @@ BOOST_AUTO_TEST_CASE(torus_ellipsoid_and_genus_2_from_marching_tetrahedra) {
   const auto torus = torus_surface(1.0, 0.3);
   const SurfaceMesh t0 = initial_surface_mesh(*torus, Box3{{-1.4, -1.4, -0.4}, {1.4, 1.4, 0.4}}, 0.1);
   for (const double size : {0.1, 0.03}) check_refined("torus(1,0.3) from marching tetrahedra", *torus, big_torus(1.0, 0.3), t0, 0, size);
+  check_refined("torus(1,0.3) from marching tetrahedra, largest first", *torus, big_torus(1.0, 0.3), t0, 0, 0.03,
+                SurfaceOrder::largest_first);
   const auto ellipsoid = ellipsoid_surface(1.0, 0.7, 0.5);
   const SurfaceMesh e0 = initial_surface_mesh(*ellipsoid, Box3{{-1.2, -0.9, -0.7}, {1.2, 0.9, 0.7}}, 0.1);
   check_refined("ellipsoid(1,0.7,0.5) from marching tetrahedra", *ellipsoid, big_ellipsoid(1.0, 0.7, 0.5), e0, 2, 0.05);

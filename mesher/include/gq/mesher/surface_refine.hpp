@@ -6,9 +6,10 @@
 // a, b, c about their surface circumcenter; a tie is not inside, so flips terminate). A triangle
 // passes when its smallest angle, measured in its own plane, is at least the bound (decided
 // exactly), its circumradius (in space) is at most the size bound, and its distance to the surface
-// is at most the distance bound. The largest failing triangle is taken first: its certified surface
-// circumcenter c (gq::surface_circumcenter) is located by walking from the triangle toward c
-// (Travel; a closed surface has no source edges to stop the walk), inserted, and the edges around
+// is at most the distance bound. The failing triangle of the worst shape is taken first (or the
+// largest, Chew's choice: SurfaceQuality::order): its certified surface circumcenter c
+// (gq::surface_circumcenter) is located by walking from the triangle toward c (Travel; a closed
+// surface has no source edges to stop the walk), inserted, and the edges around
 // it are flipped until the triangulation is surface-Delaunay again.
 //
 // Section 5: centers within f R of the true ones still give angles above arcsin((1 - f) / 2). The
@@ -43,6 +44,12 @@
 
 namespace gq {
 
+/// Which failing triangle refine_surface() takes next. Chew (section 2) allows any: the largest
+/// first is his choice ("more pleasing to the eye"); the worst shape first (the smallest angle,
+/// the largest circumradius-to-shortest-edge ratio) gives a mean smallest angle 1 to 2 degrees
+/// higher, at CGAL's (about 48.7 degrees at 200k triangles), with about 6% more triangles.
+enum class SurfaceOrder { worst_shape_first, largest_first };
+
 /// The criteria and the budget of refine_surface().
 struct SurfaceQuality {
   /// The smallest angle, in degrees, in (0, 34].
@@ -52,6 +59,8 @@ struct SurfaceQuality {
   /// The largest distance from a triangle to the surface (the CLI's --distance), measured at the
   /// triangle's centroid and edge midpoints as |F| / |grad F|; infinite: no bound.
   double max_distance = std::numeric_limits<double>::infinity();
+  /// The order of the failing triangles.
+  SurfaceOrder order = SurfaceOrder::worst_shape_first;
   /// The most vertices refine_surface() may add.
   std::size_t max_insertions = std::numeric_limits<std::size_t>::max();
   /// Progress and cancellation (gq::Cancelled).
