@@ -150,9 +150,31 @@ double smallest_altitude(const Point3& a, const Point3& b, const Point3& c) {
   return length(cross(b - a, c - a)) / longest;
 }
 
-// Newton's method along the gradient from `start`. Returns false (and leaves `out` alone) when it
-// does not reach |F| / |g| <= tol within newton_steps, meets a zero or non-finite gradient, or
-// strays farther than max_move from the start.
+// Newton's method along the gradient from `start`, then the certified foot near the point it
+// reaches. Returns false (and leaves `out` alone) when it does not reach |F| / |g| <= tol within
+// newton_steps, meets a zero or non-finite gradient, or strays farther than max_move from the start.
+// A point of the surface within a proven distance of p (about 1e-16 of its coordinates), near p
+// along the normal g: the certified surface circumcenter of an equilateral triangle of radius r
+// about p in the plane normal to g, whose line of centers runs through p along g. p itself when
+// that solve does not certify.
+Point3 certified_foot(const ImplicitSurface& s, const Point3& p, const Vector3& g, double r) {
+  const Vector3 axis = std::fabs(g.x) <= std::fabs(g.y) && std::fabs(g.x) <= std::fabs(g.z) ? Vector3{1, 0, 0}
+                       : std::fabs(g.y) <= std::fabs(g.z)                               ? Vector3{0, 1, 0}
+                                                                                         : Vector3{0, 0, 1};
+  Vector3 e1 = cross(g, axis);
+  e1 = (1 / length(e1)) * e1;
+  Vector3 e2 = cross(g, e1);
+  e2 = (1 / length(e2)) * e2;
+  const double h = 0.8660254037844386;  // sqrt(3) / 2
+  const Triangle3 t{p + r * e1, p + (-0.5 * r) * e1 + (h * r) * e2, p + (-0.5 * r) * e1 + (-h * r) * e2};
+  try {
+    const SurfaceCenter c = surface_circumcenter(s, t);
+    if (c.status == CenterStatus::certified && distance(c.point, p) <= r) return c.point;
+  } catch (const Error&) {
+  }
+  return p;
+}
+
 bool project(const ImplicitSurface& s, const Point3& start, double max_move, double tol, Point3& out) {
   Point3 p = start;
   for (int step = 0; step < newton_steps; ++step) {
@@ -161,7 +183,7 @@ bool project(const ImplicitSurface& s, const Point3& start, double max_move, dou
     const double norm = length(g);
     if (!std::isfinite(f) || !std::isfinite(norm) || !(norm > 0)) return false;
     if (std::fabs(f) / norm <= tol) {
-      out = p;
+      out = certified_foot(s, p, g, std::max(0x1p-12 * max_move, 0x1p10 * tol));
       return true;
     }
     p = p + (-(f / norm) / norm) * g;

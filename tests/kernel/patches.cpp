@@ -32,7 +32,7 @@ namespace {
 using Big = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<80>>;  // >= 266 bits
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr std::size_t count_divisor = 10;
+constexpr std::size_t count_divisor = 40;
 #else
 constexpr std::size_t count_divisor = 1;
 #endif

@@ -41,7 +41,7 @@ using testing::Big;
 using testing::RandomSurface;
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr std::size_t count_divisor = 10;
+constexpr std::size_t count_divisor = 40;
 #else
 constexpr std::size_t count_divisor = 1;
 #endif

@@ -177,7 +177,7 @@ BOOST_AUTO_TEST_CASE(closed_oriented_manifold_of_the_right_genus_on_the_surface)
       // (An inscribed polyhedron falls short by a share that grows as (cell / curvature radius)^2;
       // the coarse cases are two to four cells across their thinnest part.)
       if (c.volume > 0) BOOST_TEST(std::fabs(f.volume - c.volume) <= (c.cell >= 0.2 ? 0.1 : 0.05) * c.volume);
-      BOOST_TEST(f.worst_residual <= 1e-12 * box_size(c.box));
+      BOOST_TEST(f.worst_residual <= 1e-14 * box_size(c.box));  // (certified feet: about 1e-16)
       BOOST_TEST(report.degenerate == 0u);
       BOOST_TEST(std::is_sorted(report.kept.begin(), report.kept.end()));
       BOOST_TEST(report.kept.size() <= m.vertices.size() / 100);

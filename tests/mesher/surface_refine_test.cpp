@@ -86,12 +86,12 @@ void check_refined(const char* name, const ImplicitSurface& s, const BigSurface&
     largest = std::max(largest, circumradius(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]));
   BOOST_TEST(largest <= size);
   // Every vertex on the surface (the inserted ones are certified surface circumcenters, the
-  // marching tetrahedra's are projected by Newton to about 64 ulps): the distance along the
-  // gradient, in MPFR, on a sample of them.
+  // marching tetrahedra's certified feet; the hand-made starts are rounded to about an ulp): the
+  // distance along the gradient, in MPFR, on a sample of them.
   double far = 0;
   for (std::size_t v = 0; v < m.vertices.size(); v += 1 + m.vertices.size() / 400)
     far = std::max(far, vertex_distance(m.vertices[v], big));
-  BOOST_TEST(far <= 1e-13);
+  BOOST_TEST(far <= 1e-14);
   // Every initial vertex kept, in place.
   for (std::size_t v = 0; v < initial.vertices.size(); ++v) BOOST_TEST((m.vertices[v] == initial.vertices[v]));
   // Determinism.

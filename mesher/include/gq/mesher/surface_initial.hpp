@@ -28,7 +28,11 @@
 //     level: at most 64 epsilon scale, scale the larger of the grid's largest extent and its largest
 //     coordinate magnitude (epsilon = 2^-52). If the iteration does not get there, meets a zero
 //     gradient or moves the point farther than `cell`, the crossing point is kept (reported in
-//     InitialSurfaceReport::kept).
+//     InitialSurfaceReport::kept). Where it gets there, the vertex is then replaced by a certified
+//     surface point next to it: the certified surface circumcenter (gq::surface_circumcenter) of a
+//     small equilateral triangle about it normal to the gradient (radius 2^-12 cell), which lies
+//     within a proven distance of the exact surface, about 1e-16 of its coordinates (unless that
+//     solve does not certify; then Newton's point stays).
 //  6. Repair. The projection, and crossings that round onto a grid corner (all those next to a
 //     corner where F = 0 land on it), can make vertices coincide and triangles degenerate. A triangle is degenerate when its smallest altitude is at
 //     most tol = max(2^-30 cell, 256 epsilon scale): then its shortest edge, when no longer than
