@@ -6,6 +6,8 @@
 #   build-bench/bench/gq_bench_predicates
 #   cmake --build build-bench --target gq_bench_cdt gq_cgal_triangulate_node gqmesh   (CGAL only)
 #   build-bench/bench/gq_bench_cdt; bench/cli_bench.sh
+#   cmake --build build-bench --target gq_bench_surface_mesh
+#   build-bench/bench/gq_bench_surface_mesh [--quick] [--reps 3] [--case torus/10k]
 #
 # See docs/performance.md for the results.
 
@@ -100,3 +102,24 @@ target_compile_definitions(gq_bench_stage_counters PRIVATE GQ_BENCH_STAGE_COUNTE
 add_executable(gq_bench_surface bench_surface.cpp)
 gq_target_options(gq_bench_surface)
 target_link_libraries(gq_bench_surface PRIVATE gq::kernel)
+
+# gq_bench_surface_mesh: gqmesh's curved-surface mesher (initial_surface_mesh + refine_surface,
+# Chew's Algorithm B) against CGAL's Surface_mesher (make_surface_mesh on an Implicit_surface_3) on
+# the sphere, a torus and a genus-2 surface, at about 10k and 200k triangles. Built with or without
+# CGAL: without it, no_surface_mesh_cgal.cpp stands in and the bench measures gqmesh alone (the
+# CGAL columns read n/a). The CGAL side is a library of its own for CGAL's flags.
+#   cmake --build build-bench --target gq_bench_surface_mesh
+#   build-bench/bench/gq_bench_surface_mesh [--quick] [--reps 3] [--case sphere|torus|genus2|NAME/10k|NAME/200k]
+#       [--distance h10|inf] [--size H] [--cell C] [--budget N] [--cgal-error E] [--time-limit S] [--impl gq|cgal]
+# Each run is in a child process (fork), killed if it hangs; about 3 minutes in all (--quick: seconds).
+add_executable(gq_bench_surface_mesh surface_mesh_bench.cpp)
+gq_target_options(gq_bench_surface_mesh)
+target_link_libraries(gq_bench_surface_mesh PRIVATE gq::mesher)
+if(CGAL_FOUND)
+  add_library(gq_bench_surface_mesh_cgal STATIC surface_mesh_cgal.cpp)
+  gq_target_options(gq_bench_surface_mesh_cgal)
+  target_link_libraries(gq_bench_surface_mesh_cgal PRIVATE CGAL::CGAL GMP::gmpxx MPFR::mpfr)
+  target_link_libraries(gq_bench_surface_mesh PRIVATE gq_bench_surface_mesh_cgal)
+else()
+  target_sources(gq_bench_surface_mesh PRIVATE no_surface_mesh_cgal.cpp)
+endif()
