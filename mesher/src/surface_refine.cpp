@@ -326,14 +326,25 @@ class Mesh {
     double best = edge == none ? std::min({facing(a, b), facing(b, c), facing(c, a)}) : -2.0;
     std::uint32_t chosen = none;
     for (std::uint32_t i = 0; i < 3; ++i) {
-      // On the edge (u, v) facing corner k (apex w; the neighbour's apex x): the triangles
-      // (w, u, p), (v, w, p), (x, v, p) and (u, x, p), as insert() makes them.
-      const std::uint32_t k = 3 * t + i, w = tv_[k], u = tv_[next(k)], v = tv_[prev(k)], x = tv_[opp_[k]];
-      const double f = std::min({facing(w, u), facing(v, w), facing(x, v), facing(u, x)});
-      if (f > best) best = f, chosen = k;
+      const double f = edge_facing(3 * t + i, p, g);
+      if (f > best) best = f, chosen = 3 * t + i;
     }
     edge = chosen;
     return best;
+  }
+
+  // The same for inserting p on the edge (u, v) facing corner k (apex w; the neighbour's apex x):
+  // the triangles (w, u, p), (v, w, p), (x, v, p) and (u, x, p), as insert() makes them. A p on a
+  // vertex gives -1 (a triangle without area).
+  double edge_facing(std::uint32_t k, const Point3& p, const Vector3& g) const {
+    const double glen = std::sqrt(dot(g, g));
+    const auto facing = [&](std::uint32_t u, std::uint32_t v) {
+      const Vector3 n = cross(sub(pts_[v], pts_[u]), sub(p, pts_[u]));
+      const double len = std::sqrt(dot(n, n));
+      return len > 0 && glen > 0 ? dot(n, g) / (len * glen) : -1.0;
+    };
+    const std::uint32_t w = tv_[k], u = tv_[next(k)], v = tv_[prev(k)], x = tv_[opp_[k]];
+    return std::min({facing(w, u), facing(v, w), facing(x, v), facing(u, x)});
   }
 
   // Inserts p (with its unit normal) in triangle t (edge == none) or on the edge facing corner `edge` of t; the new
@@ -576,12 +587,17 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
         throw Cancelled("refine_surface: cancelled");
       std::uint32_t corner = 0;
       const SurfaceCenter e = edge_point(s, mesh.triangle(item.t), corner);
-      if (e.status != CenterStatus::certified && e.status != CenterStatus::several_roots) {
-        ++r.not_inserted;
+      // The point must be certified and make four triangles that face the surface's normal (a
+      // point that landed on another sheet, or on a vertex, does not); else step 1 cannot mend
+      // this triangle.
+      const bool certified = e.status == CenterStatus::certified || e.status == CenterStatus::several_roots;
+      const Vector3 ne = certified ? mesh.unit_normal(e.point) : Vector3{0, 0, 0};
+      if (!certified || !(mesh.edge_facing(3 * item.t + corner, e.point, ne) > Mesh::min_facing)) {
+        ++left;
         continue;
       }
       changed.clear();
-      mesh.insert(e.point, mesh.unit_normal(e.point), item.t, 3 * item.t + corner, changed, false);
+      mesh.insert(e.point, ne, item.t, 3 * item.t + corner, changed, false);
       ++r.inserted;
       ++r.step1_splits;
       for (const std::uint32_t t : changed) check(t);
@@ -590,8 +606,9 @@ SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial,
       throw Error("refine_surface: the initial mesh is too crude for this surface: after " +
                   std::to_string(r.step1_splits) + " edge splits (step 1), " + std::to_string(left) +
                   " triangles still have the surface's normal turning by 90 degrees or more over their "
-                  "circumcircles, or no certified center (edges that cut across the surface's features, or a "
-                  "surface that is not smooth there); start from a finer mesh");
+                  "circumcircles, or no certified center, and no edge point that mends them (edges that cut "
+                  "across the surface's features, or a surface that is not smooth there); start from a finer "
+                  "mesh");
   }
   mesh.make_delaunay();
   r.initial_flips = mesh.flips;
