@@ -107,11 +107,11 @@ struct SurfaceRefineReport {
 /// budget allows (the report says). Post: the result is a closed, consistently oriented manifold
 /// with the same Euler characteristic, every vertex of `initial` kept. Throws gq::Error for bad
 /// options (a size or distance bound below 1e-13 of the initial mesh's extent: finer than the
-/// certified centers resolve), an initial mesh that is not a closed oriented manifold, or one that step 1 cannot make
-/// fine enough (after 256 edge splits per initial triangle, or at edges 4096 times shorter than the
-/// longest initial one, triangles still have the normal turning by 90 degrees over their
-/// circumcircles: edges that cut across the surface's features); gq::Cancelled from the progress
-/// callback.
+/// certified centers resolve), an initial mesh that is not a closed oriented manifold, or one that
+/// step 1 cannot make fine enough (after 256 edge splits per initial triangle, at edges 4096 times shorter than the
+/// longest initial one, or where no certified edge point makes triangles that face the normal,
+/// triangles still have the normal turning by 90 degrees over their circumcircles: edges that cut
+/// across the surface's features); gq::Cancelled from the progress callback.
 SurfaceMesh refine_surface(const ImplicitSurface& s, const SurfaceMesh& initial, const SurfaceQuality& quality = {},
                            SurfaceRefineReport* report = nullptr);
 
